@@ -1,0 +1,1 @@
+openfvp_add_application(fvpRun SOURCES fvpRun.cpp LIBS openfvp_appcommon)

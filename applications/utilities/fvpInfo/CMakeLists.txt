@@ -1,0 +1,1 @@
+openfvp_add_application(fvpInfo SOURCES fvpInfo.cpp LIBS openfvp_appcommon)

@@ -1,0 +1,288 @@
+#include "libcore/driver/Driver.hpp"
+
+#include "libcore/driver/Case.hpp"
+#include "libcore/driver/SolverModule.hpp"
+#include "libcore/functionObjects/FunctionObject.hpp"
+#include "libcore/io/StateFile.hpp"
+#include "libcore/io/TimeDirectories.hpp"
+#include "libcore/particles/ParticleSet.hpp"
+#include "libcore/selection/Plugins.hpp"
+#include "libcore/time/Time.hpp"
+#include "libcore/util/Timers.hpp"
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdlib>
+#include <fstream>
+#include <algorithm>
+#include <ostream>
+#include <sstream>
+#include <unistd.h>
+
+namespace fvp {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* stateFileName = "state.fvp";
+volatile std::sig_atomic_t stopSignal = 0;
+
+extern "C" void onStopSignal(int sig) { stopSignal = sig; }
+
+/// Installs the stop handlers for the lifetime of a run and restores the previous ones.
+class SignalGuard {
+public:
+    SignalGuard() {
+        stopSignal = 0;
+        struct sigaction sa {};
+        sa.sa_handler = onStopSignal;
+        sigemptyset(&sa.sa_mask);
+        sa.sa_flags = 0;
+        sigaction(SIGINT, &sa, &oldInt_);
+        sigaction(SIGTERM, &sa, &oldTerm_);
+    }
+    ~SignalGuard() {
+        sigaction(SIGINT, &oldInt_, nullptr);
+        sigaction(SIGTERM, &oldTerm_, nullptr);
+    }
+    SignalGuard(const SignalGuard&) = delete;
+    SignalGuard& operator=(const SignalGuard&) = delete;
+
+private:
+    struct sigaction oldInt_ {};
+    struct sigaction oldTerm_ {};
+};
+
+std::string formatDuration(double s) {
+    if (!std::isfinite(s) || s < 0)
+        return "--";
+    const long total = static_cast<long>(s + 0.5);
+    if (total >= 3600)
+        return fmt::format("{}h{:02}m", total / 3600, (total / 60) % 60);
+    if (total >= 60)
+        return fmt::format("{}m{:02}s", total / 60, total % 60);
+    return fmt::format("{}s", total);
+}
+
+const TimeDir& chooseStart(const std::vector<TimeDir>& times, const Time& time, const Case& c,
+                           const ParameterValues& control) {
+    if (times.empty())
+        throw InputError(
+            fmt::format("no time directory with a state file ({}) in case '{}'", stateFileName,
+                        c.dir().string()),
+            InputLocation{"system/controlDict.yaml", "startFrom", -1, -1},
+            "create the initial state first (run the case's pre-processing, e.g. particleGen, "
+            "which writes 0/" +
+                std::string(stateFileName) + ")");
+    switch (time.startFrom()) {
+    case StartFrom::FirstTime:
+        return times.front();
+    case StartFrom::LatestTime:
+        return times.back();
+    case StartFrom::StartTime: {
+        const double t0 = time.startTimeSetting();
+        for (const auto& t : times)
+            if (t.name == time.timeName(t0) || std::abs(t.value - t0) <= 1e-12 * (1 + std::abs(t0)))
+                return t;
+        std::string names;
+        for (const auto& t : times)
+            names += (names.empty() ? "" : ", ") + t.name;
+        throw control.error("startTime",
+                            fmt::format("no time directory for startTime {}", t0),
+                            "available times: " + names +
+                                "; set startTime to one of them, or startFrom: latestTime");
+    }
+    }
+    return times.back();
+}
+
+} // namespace
+
+RunResult runCase(const DriverOptions& options, std::ostream& log) {
+    const auto wallStart = std::chrono::steady_clock::now();
+    auto wallSeconds = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+    };
+
+    if (!fs::is_directory(options.caseDir))
+        throw InputError(fmt::format("case directory '{}' does not exist", options.caseDir.string()),
+                         InputLocation{options.caseDir.string(), {}, -1, -1},
+                         "give the case directory with --case, or run from inside it");
+    Case runCase(options.caseDir);
+    const Dictionary controlDict =
+        runCase.dictionary("system/controlDict.yaml", "run control: solver, times, output");
+
+    // Plugins first: they may provide the solver and function objects named below.
+    loadPlugins(controlDict.optional("libs"), runCase.dir());
+    const ParameterValues control = Time::schema().read(controlDict);
+    Time time(control);
+    Timers timers;
+
+    const ModelChoice& solverChoice = control.model("solver");
+    if (!options.requiredSolver.empty() && solverChoice.type != options.requiredSolver)
+        throw control.error("solver",
+                            fmt::format("{} runs '{}' cases, but this case's solver is '{}'",
+                                        options.application, options.requiredSolver,
+                                        solverChoice.type),
+                            fmt::format("run it with fvpRun, or set 'solver: {}'",
+                                        options.requiredSolver));
+
+    log << fmt::format("{} — OpenFVP\nCase: {}\n\n", options.application, runCase.dir().string());
+    log << "system/controlDict.yaml (effective values):\n";
+    control.print(log);
+    log << "\n";
+
+    // Start state.
+    const auto times = listTimeDirectories(runCase.dir(), stateFileName);
+    const TimeDir& start = chooseStart(times, time, runCase, control);
+    const StateReader state = StateReader::read(start.path / stateFileName);
+    if (state.has("time.value"))
+        time.readState(state);
+    else
+        time.setStart(start.value, 0);
+    log << fmt::format("Starting from time {} ({})\n", start.name, start.path.string());
+
+    RunContext context{runCase, time, timers};
+    std::unique_ptr<SolverModule> module =
+        SolverModule::Factory::instance().create(solverChoice, context);
+    module->readState(state);
+    module->printSetup(log);
+
+    const FunctionObjectContext foContext{runCase, start.name, time.value()};
+    auto functions = createFunctionObjects(control.models("functions"), foContext);
+    auto runState = [&](bool writeTime) {
+        return RunState{runCase,     *module,   time.value(), time.timeIndex(),
+                        time.deltaT(), start.name, writeTime};
+    };
+    {
+        auto t = timers.scope("functionObjects");
+        for (auto& f : functions)
+            f->start(runState(false));
+    }
+
+    RunResult result;
+    std::string lastWrittenName = start.name;
+    double lastWrittenValue = start.value;
+    auto writeNow = [&] {
+        auto t = timers.scope("write");
+        int precision = time.precision();
+        std::string name = timeName(time.value(), precision);
+        while (name == lastWrittenName && time.value() != lastWrittenValue && precision < 17)
+            name = timeName(time.value(), ++precision);
+        writeTimeDirectoryAtomically(runCase.dir(), name, [&](const fs::path& dir) {
+            StateWriter w;
+            time.writeState(w);
+            module->writeState(w);
+            w.write(dir / stateFileName);
+            std::ofstream info(dir / "time.yaml");
+            info << fmt::format("# written by {}; the state itself is in {}\nvalue: {:.17g}\n"
+                                "name: \"{}\"\nindex: {}\ndeltaT: {:.17g}\n",
+                                options.application, stateFileName, time.value(), name,
+                                time.timeIndex(), time.deltaT());
+        });
+        lastWrittenName = name;
+        lastWrittenValue = time.value();
+        result.lastWritten = name;
+        if (time.purgeWrite() > 0)
+            purgeTimeDirectories(runCase.dir(), static_cast<std::size_t>(time.purgeWrite()),
+                                 {start.name});
+    };
+
+    const bool tty = isatty(STDOUT_FILENO) && !std::getenv("CI");
+    const double t0 = time.value();
+    const double workPerStep = module->workPerStep();
+    double work = 0.0;
+    SignalGuard signals;
+
+    log << fmt::format("\nStarting time loop (endTime {} s)\n", time.endTime());
+    while (time.running()) {
+        std::vector<double> targets;
+        for (const auto& f : functions)
+            targets.push_back(f->nextTargetTime(time.value()));
+        const double dt = time.nextDeltaT(module->maxDeltaT(), targets);
+        {
+            auto t = timers.scope("solve");
+            module->solve(time.value(), dt);
+        }
+        time.advance(dt);
+        ++result.steps;
+        work += workPerStep;
+
+        {
+            auto t = timers.scope("functionObjects");
+            for (auto& f : functions)
+                f->update(runState(time.writeTime()));
+        }
+        if (time.writeTime())
+            writeNow();
+
+        if (result.steps % time.logInterval() == 0 || !time.running()) {
+            const double wall = wallSeconds();
+            std::string line = fmt::format("Time = {:<12} step {:<8} deltaT = {:<11.5g}", time.timeName(),
+                                           time.timeIndex(), dt);
+            const std::string summary = module->stepSummary();
+            if (!summary.empty())
+                line += "  " + summary;
+            line += fmt::format("  wall {:.2f} s", wall);
+            if (tty)
+                log << "\r\033[K";
+            log << line << (time.writeTime() ? "  [written]" : "") << "\n";
+            if (tty) {
+                const double frac = (time.value() - t0) / std::max(time.endTime() - t0, 1e-300);
+                const int width = 30;
+                const int filled = static_cast<int>(std::clamp(frac, 0.0, 1.0) * width);
+                const double eta = frac > 0 ? wall * (1 - frac) / frac : -1;
+                log << fmt::format("[{}{}] {:5.1f}%  ETA {}", std::string(filled, '#'),
+                                   std::string(width - filled, '.'), 100 * frac,
+                                   formatDuration(eta))
+                    << std::flush;
+            }
+        }
+
+        if (stopSignal != 0) {
+            result.signal = stopSignal;
+            if (lastWrittenValue != time.value())
+                writeNow();
+            if (tty)
+                log << "\n";
+            log << fmt::format("\nStopped by {} at time {} s: state written to {}/.\n"
+                               "Restart with 'startFrom: latestTime' in system/controlDict.yaml.\n",
+                               result.signal == SIGINT ? "SIGINT" : "SIGTERM", time.timeName(),
+                               lastWrittenName);
+            break;
+        }
+    }
+    if (tty)
+        log << "\n";
+    if (result.signal == 0) {
+        result.completed = true;
+        if (time.writeAtEnd() && lastWrittenValue != time.value())
+            writeNow();
+    }
+    {
+        auto t = timers.scope("functionObjects");
+        for (auto& f : functions)
+            f->end(runState(false));
+    }
+    result.time = time.value();
+
+    const double wall = wallSeconds();
+    log << fmt::format("\n{} steps in {:.3f} s wall time", result.steps, wall);
+    if (wall > 0 && result.steps > 0)
+        log << fmt::format(" ({:.4g} {}-steps per second)", work / wall, module->workUnit());
+    log << "\n\nProfile:\n";
+    std::ostringstream profile;
+    timers.report(profile, wall);
+    log << profile.str();
+    if (result.completed)
+        log << "\nEnd\n";
+    log.flush();
+    return result;
+}
+
+} // namespace fvp

@@ -1,0 +1,9 @@
+#include "libcore/driver/SolverModule.hpp"
+
+#include "libcore/particles/ParticleSet.hpp"
+
+namespace fvp {
+
+double SolverModule::workPerStep() const { return static_cast<double>(particles().size()); }
+
+} // namespace fvp

@@ -1,0 +1,35 @@
+// fieldMinMax: minimum and maximum of particle fields over all particles (vector fields by
+// magnitude), one line per execution.
+//
+// YAML:
+//     functions:
+//       minMax:
+//         type: fieldMinMax
+//         fieldMinMax: { fields: [pressure, velocity] }
+//
+// Output: postProcessing/<name>/<startTime>/fieldMinMax.dat with columns min(f), max(f) per field.
+#pragma once
+
+#include "libcore/functionObjects/FunctionObject.hpp"
+
+#include <memory>
+
+namespace fvp {
+
+class FieldMinMax : public FunctionObject {
+public:
+    static ParameterSchema schema();
+    static std::string description() {
+        return "minimum and maximum of particle fields (vectors by magnitude)";
+    }
+    FieldMinMax(const ModelChoice& choice, const FunctionObjectContext& context);
+
+protected:
+    void execute(const RunState& state) override;
+
+private:
+    std::vector<std::string> fields_;
+    std::unique_ptr<DatFile> file_;
+};
+
+} // namespace fvp

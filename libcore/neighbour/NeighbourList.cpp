@@ -1,0 +1,223 @@
+#include "libcore/neighbour/NeighbourList.hpp"
+
+#include "libcore/error/Error.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#ifdef _OPENMP
+#define FVP_OMP_PARALLEL_FOR _Pragma("omp parallel for schedule(static)")
+#else
+#define FVP_OMP_PARALLEL_FOR
+#endif
+
+namespace fvp {
+
+namespace {
+
+/// Call f(span of candidate particles) for every stencil row around particle i (position xi,
+/// cell `cell`), in ascending cell order; each span is contiguous in cells.sortedIndices()
+/// (ordered by cell, then by index). A row spans the cells along axis 0.
+///
+/// The stencil is +/-1 cell on each axis, widened by one cell on the side of a face that xi
+/// lies within `slack` (in cell units) of. Rounding in (x - xmin)/h can put two points closer
+/// than h two cells apart only when both lie that close to a face, so the widened stencil makes
+/// the candidate search exact, for any position, at the cost of a few extra rows for a
+/// vanishing fraction (~2 slack) of the particles.
+template <class F>
+inline void forEachStencilRow(const CellList& cells, const Vector& xi, Label cell,
+                              const std::array<double, dim>& slack, F&& f) {
+    using Coords = CellList::CellCoords;
+    const Coords centre = cells.cellCoords(cell);
+    const Coords& n = cells.cellsPerAxis();
+    Coords lo{};
+    Coords hi{};
+    for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
+        const double frac =
+            cells.gridCoordinate(xi, static_cast<int>(k)) - static_cast<double>(centre[k]);
+        lo[k] = std::max<Label>(centre[k] - (frac < slack[k] ? 2 : 1), 0);
+        hi[k] = std::min<Label>(centre[k] + (frac > 1.0 - slack[k] ? 2 : 1), n[k] - 1);
+    }
+    // Odometer over axes 1..dim-1 with axis 1 fastest: rows come in ascending cell order.
+    Coords row = lo;
+    while (true) {
+        Coords last = row;
+        last[0] = hi[0];
+        f(cells.particlesOfCells(cells.cellIndex(row), cells.cellIndex(last)));
+        std::size_t k = 1;
+        for (; k < static_cast<std::size_t>(dim); ++k) {
+            if (++row[k] <= hi[k])
+                break;
+            row[k] = lo[k];
+        }
+        if (k == static_cast<std::size_t>(dim))
+            return;
+    }
+}
+
+/// Squared distance |x_j - x_i|^2 with the components summed in axis order.
+inline double squaredDistance(const Vector& xi, const Vector& xj) {
+    double r2 = 0.0;
+    for (int k = 0; k < dim; ++k) {
+        const double d = xj[k] - xi[k];
+        r2 += d * d;
+    }
+    return r2;
+}
+
+/// The neighbour predicate of the header, fl(sqrt(r2)) < radius, as one comparison: sqrt is
+/// correctly rounded and monotone, so the predicate holds exactly for r2 <= the returned value
+/// (the largest double whose square root rounds below the radius; within an ulp of radius^2).
+inline double largestSquaredDistanceBelow(double radius) {
+    double r2 = radius * radius;
+    while (r2 > 0.0 && std::sqrt(r2) >= radius)
+        r2 = std::nextafter(r2, 0.0);
+    while (std::sqrt(std::nextafter(r2, great)) < radius)
+        r2 = std::nextafter(r2, great);
+    return r2;
+}
+
+} // namespace
+
+void NeighbourList::build(const CellList& cells, std::span<const Vector> positions, double radius,
+                          std::span<const std::uint8_t> active) {
+    build(cells, positions, radius, active, Options{});
+}
+
+void NeighbourList::build(const CellList& cells, std::span<const Vector> positions, double radius,
+                          std::span<const std::uint8_t> active, const Options& options) {
+    const std::size_t n = positions.size();
+    FVP_CHECK(static_cast<Label>(n) == cells.size(),
+              InternalError(fmt::format("neighbour list: {} positions for a cell list of {} "
+                                        "particles",
+                                        n, cells.size()),
+                            "NeighbourList::build",
+                            "rebuild the cell list from the current positions first"));
+    FVP_CHECK(std::isfinite(radius) && radius > 0.0,
+              InternalError(fmt::format("neighbour list: the radius {} m is not a positive "
+                                        "finite length",
+                                        radius),
+                            "NeighbourList::build", "pass the interaction radius r_e (m)"));
+    FVP_CHECK(n == 0 || cells.cellSize() >= radius,
+              InternalError(fmt::format("neighbour list: the cell size {:.9g} m is smaller than "
+                                        "the radius {:.9g} m, so the +/-1 cell stencil would miss "
+                                        "neighbours",
+                                        cells.cellSize(), radius),
+                            "NeighbourList::build",
+                            "build the CellList with a cell size >= the radius (e.g. r_e)"));
+    FVP_CHECK(active.empty() || active.size() == n,
+              InternalError(fmt::format("neighbour list: the activity mask has {} entries for {} "
+                                        "particles",
+                                        active.size(), n),
+                            "NeighbourList::build",
+                            "pass an empty mask (all active) or one byte per particle"));
+
+    radius_ = radius;
+    hasDistances_ = options.storeDistances;
+    hasSeparations_ = options.storeSeparations;
+    const double maxR2 = largestSquaredDistanceBelow(radius);
+    const bool masked = !active.empty();
+    const std::span<const Label> order = cells.sortedIndices();
+    const std::span<const Label> cellOf = cells.cellOfParticles();
+    const auto nl = static_cast<Label>(n);
+
+    // Face slack in cell units: 8 u (n_k + 1) bounds twice the rounding error of the grid
+    // coordinate (x - xmin)/h <= n_k and of the pair distance (u = unit roundoff).
+    std::array<double, dim> slack{};
+    for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k)
+        slack[k] = 8.0 * (0.5 * std::numeric_limits<double>::epsilon()) *
+                   (static_cast<double>(cells.cellsPerAxis()[k]) + 1.0);
+
+    offsets_.resize(n + 1);
+    offsets_[0] = 0;
+
+    // Pass 1: count. Particles are visited in cell order for locality; each writes only its
+    // own count, so the result does not depend on the schedule. Branch-free: the particle
+    // itself (r2 = 0) is counted and taken off at the end.
+    FVP_OMP_PARALLEL_FOR
+    for (Label k = 0; k < nl; ++k) {
+        const auto i = static_cast<std::size_t>(order[static_cast<std::size_t>(k)]);
+        Label count = 0;
+        if (!masked || active[i]) {
+            const Vector xi = positions[i];
+            forEachStencilRow(cells, xi, cellOf[i], slack, [&](std::span<const Label> candidates) {
+                if (masked) {
+                    for (const Label j : candidates)
+                        count += static_cast<Label>(
+                            (squaredDistance(xi, positions[static_cast<std::size_t>(j)]) <= maxR2) &
+                            (active[static_cast<std::size_t>(j)] != 0));
+                } else {
+                    for (const Label j : candidates)
+                        count += static_cast<Label>(
+                            squaredDistance(xi, positions[static_cast<std::size_t>(j)]) <= maxR2);
+                }
+            });
+            --count;
+        }
+        offsets_[i + 1] = count;
+    }
+
+    // Serial prefix sum (fixed order).
+    Label maxCount = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        maxCount = std::max(maxCount, offsets_[i + 1]);
+        offsets_[i + 1] += offsets_[i];
+    }
+    maxNeighbours_ = maxCount;
+    const auto total = static_cast<std::size_t>(offsets_[n]);
+
+    // Grow the pair storage with slack, never shrink it (no allocation in steady state).
+    const auto ensure = [total](auto& vec) {
+        if (vec.size() < total) {
+            if (vec.capacity() < total)
+                vec.reserve(total + total / 8);
+            vec.resize(total);
+        }
+    };
+    ensure(indices_);
+    if (hasDistances_)
+        ensure(distances_);
+    if (hasSeparations_)
+        ensure(separations_);
+
+    // Pass 2: fill, sort each particle's neighbours, then store the geometry.
+    Label* const indices = indices_.data();
+    double* const distances = hasDistances_ ? distances_.data() : nullptr;
+    Vector* const separations = hasSeparations_ ? separations_.data() : nullptr;
+    FVP_OMP_PARALLEL_FOR
+    for (Label k = 0; k < nl; ++k) {
+        const auto i = static_cast<std::size_t>(order[static_cast<std::size_t>(k)]);
+        const Label begin = offsets_[i];
+        const Label end = offsets_[i + 1];
+        if (begin == end)
+            continue;
+        const Vector xi = positions[i];
+        Label* out = indices + begin;
+        forEachStencilRow(cells, xi, cellOf[i], slack, [&](std::span<const Label> candidates) {
+            for (const Label jl : candidates) {
+                const auto j = static_cast<std::size_t>(jl);
+                if (squaredDistance(xi, positions[j]) <= maxR2 && j != i && (!masked || active[j]))
+                    *out++ = jl;
+            }
+        });
+        // Already ascending when the particles are ordered by cell (CellList::sortedOrder).
+        if (!std::is_sorted(indices + begin, indices + end))
+            std::sort(indices + begin, indices + end);
+        if (distances || separations) {
+            for (Label p = begin; p < end; ++p) {
+                const Vector& xj = positions[static_cast<std::size_t>(indices[p])];
+                if (distances)
+                    distances[p] = std::sqrt(squaredDistance(xi, xj));
+                if (separations)
+                    for (int d = 0; d < dim; ++d)
+                        separations[p][d] = xj[d] - xi[d];
+            }
+        }
+    }
+}
+
+} // namespace fvp

@@ -1,0 +1,31 @@
+// The catalogue of libcore: every model this library registers is listed here.
+#include "libcore/registerCoreModels.hpp"
+
+#include "libcore/driver/SolverModule.hpp"
+#include "libcore/functionObjects/FieldMinMax.hpp"
+#include "libcore/selection/Registry.hpp"
+#ifdef OPENFVP_WITH_VTK
+#include "libcore/vtk/VtkWrite.hpp"
+#endif
+
+namespace fvp {
+
+void registerCoreModels() {
+    static bool done = false;
+    if (done)
+        return;
+    done = true;
+    RegistrationScope scope("libcore");
+
+    auto& functionObjects = FunctionObject::Factory::instance();
+    functionObjects.add<FieldMinMax>("fieldMinMax");
+#ifdef OPENFVP_WITH_VTK
+    functionObjects.add<VtkWrite>("vtkWrite");
+#endif
+
+    // The solver family exists even before any solver library registers into it, so that
+    // `fvpInfo solver` and an unknown `solver:` give the list of names.
+    (void)SolverModule::Factory::instance();
+}
+
+} // namespace fvp

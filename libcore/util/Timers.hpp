@@ -1,0 +1,48 @@
+// Named wall-clock timers for the profile printed at the end of every run.
+#pragma once
+
+#include <chrono>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace fvp {
+
+class Timers {
+public:
+    using Clock = std::chrono::steady_clock;
+
+    /// Accumulates the time between construction and destruction under `name`.
+    class Scope {
+    public:
+        Scope(Timers& timers, std::size_t slot) : timers_(timers), slot_(slot), start_(Clock::now()) {}
+        ~Scope() { timers_.add(slot_, Clock::now() - start_); }
+        Scope(const Scope&) = delete;
+        Scope& operator=(const Scope&) = delete;
+
+    private:
+        Timers& timers_;
+        std::size_t slot_;
+        Clock::time_point start_;
+    };
+
+    /// Index of a named timer (created on first use; order of first use is the print order).
+    std::size_t slot(const std::string& name);
+    Scope scope(const std::string& name) { return Scope(*this, slot(name)); }
+    Scope scope(std::size_t slot) { return Scope(*this, slot); }
+
+    void add(std::size_t slot, Clock::duration d);
+    double seconds(const std::string& name) const;
+    double calls(const std::string& name) const;
+    const std::vector<std::string>& names() const { return names_; }
+
+    /// Table: name, seconds, % of `totalSeconds`, calls; plus "other" for the remainder.
+    void report(std::ostream& os, double totalSeconds) const;
+
+private:
+    std::vector<std::string> names_;
+    std::vector<double> seconds_;
+    std::vector<long> calls_;
+};
+
+} // namespace fvp
