@@ -92,8 +92,22 @@ void buildLoop(benchmark::State& state, const std::vector<Vector>& x) {
         static_cast<double>(list.totalPairs()) / static_cast<double>(n);
 }
 
+/// Points in lattice (row-major) order, as a generator writes them.
 void BM_NeighbourBuild(benchmark::State& state) {
     buildLoop(state, jitteredLattice(state.range(0)));
+}
+
+/// Points reordered by cell (CellList::sortedOrder), as the solvers keep them: candidate rows
+/// are contiguous and every neighbour list comes out ascending without a sort.
+void BM_NeighbourBuildCellOrdered(benchmark::State& state) {
+    const auto x = jitteredLattice(state.range(0));
+    CellList cells;
+    cells.build(x, re);
+    std::vector<Vector> y(x.size());
+    const auto order = cells.sortedIndices();
+    for (std::size_t k = 0; k < x.size(); ++k)
+        y[k] = x[static_cast<std::size_t>(order[k])];
+    buildLoop(state, y);
 }
 
 /// Same points in random memory order (no reordering by cell): shows the cost of cache misses.
@@ -172,6 +186,7 @@ void sizes(benchmark::internal::Benchmark* b) {
 } // namespace
 
 BENCHMARK(BM_NeighbourBuild)->Apply(sizesAndThreads);
+BENCHMARK(BM_NeighbourBuildCellOrdered)->Apply(sizesAndThreads);
 BENCHMARK(BM_NeighbourBuildShuffled)->Apply(sizesAndThreads);
 BENCHMARK(BM_CellListBuild)->Apply(sizesAndThreads);
 BENCHMARK(BM_SortedOrderAndReorder)->Apply(sizes);

@@ -61,6 +61,8 @@ public:
     ParameterSpec& defaultValue(ParamValue v);
     ParameterSpec& defaultValue(const char* v) { return defaultValue(ParamValue(std::string(v))); }
     ParameterSpec& defaultValue(int v) { return defaultValue(ParamValue(static_cast<Label>(v))); }
+    ParameterSpec& defaultValue(double v) { return defaultValue(ParamValue(v)); }
+    ParameterSpec& defaultValue(bool v) { return defaultValue(ParamValue(v)); }
     ParameterSpec& min(double v, bool inclusive = true);
     ParameterSpec& max(double v, bool inclusive = true);
     ParameterSpec& range(double lo, double hi) { min(lo); return max(hi); }

@@ -42,23 +42,6 @@ CellList::CellCoords CellList::coordsOfPoint(const Vector& x) const {
     return c;
 }
 
-CellList::CellCoords CellList::cellCoords(Label cell) const {
-    CellCoords c{};
-    for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
-        c[k] = cell % cellsPerAxis_[k];
-        cell /= cellsPerAxis_[k];
-    }
-    return c;
-}
-
-Label CellList::cellIndex(const CellCoords& coords) const {
-    Label cell = coords[dim - 1];
-    for (int k = dim - 2; k >= 0; --k)
-        cell =
-            cell * cellsPerAxis_[static_cast<std::size_t>(k)] + coords[static_cast<std::size_t>(k)];
-    return cell;
-}
-
 void CellList::build(std::span<const Vector> positions, double cellSize) {
     FVP_CHECK(std::isfinite(cellSize) && cellSize > 0.0,
               Error(fmt::format("cell list: the cell size {} m is not a positive finite length",

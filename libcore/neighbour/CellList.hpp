@@ -82,10 +82,22 @@ public:
     }
 
     /// Integer coordinates of a cell index.
-    CellCoords cellCoords(Label cell) const;
+    CellCoords cellCoords(Label cell) const {
+        CellCoords c{};
+        for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
+            c[k] = cell % cellsPerAxis_[k];
+            cell /= cellsPerAxis_[k];
+        }
+        return c;
+    }
 
     /// Cell index of integer coordinates (each within [0, cellsPerAxis)).
-    Label cellIndex(const CellCoords& coords) const;
+    Label cellIndex(const CellCoords& coords) const {
+        Label cell = coords[dim - 1];
+        for (std::size_t k = dim - 1; k-- > 0;)
+            cell = cell * cellsPerAxis_[k] + coords[k];
+        return cell;
+    }
 
     /// Particles of one cell, ascending original index (a range of sortedIndices()).
     std::span<const Label> particlesOf(Label cell) const {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -19,8 +20,8 @@ namespace fvp {
 
 namespace {
 
-/// Call f(span of candidate particles) for every stencil row around particle i (position xi,
-/// cell `cell`), in ascending cell order; each span is contiguous in cells.sortedIndices()
+/// Call f(kBegin, kEnd) for every stencil row around particle i (position xi, cell `cell`), in
+/// ascending cell order; [kBegin, kEnd) is a range of positions in cells.sortedIndices()
 /// (ordered by cell, then by index). A row spans the cells along axis 0.
 ///
 /// The stencil is +/-1 cell on each axis, widened by one cell on the side of a face that xi
@@ -34,6 +35,7 @@ inline void forEachStencilRow(const CellList& cells, const Vector& xi, Label cel
     using Coords = CellList::CellCoords;
     const Coords centre = cells.cellCoords(cell);
     const Coords& n = cells.cellsPerAxis();
+    const std::span<const Label> start = cells.cellStart();
     Coords lo{};
     Coords hi{};
     for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
@@ -47,7 +49,8 @@ inline void forEachStencilRow(const CellList& cells, const Vector& xi, Label cel
     while (true) {
         Coords last = row;
         last[0] = hi[0];
-        f(cells.particlesOfCells(cells.cellIndex(row), cells.cellIndex(last)));
+        f(start[static_cast<std::size_t>(cells.cellIndex(row))],
+          start[static_cast<std::size_t>(cells.cellIndex(last)) + 1]);
         std::size_t k = 1;
         for (; k < static_cast<std::size_t>(dim); ++k) {
             if (++row[k] <= hi[k])
@@ -122,7 +125,6 @@ void NeighbourList::build(const CellList& cells, std::span<const Vector> positio
     const double maxR2 = largestSquaredDistanceBelow(radius);
     const bool masked = !active.empty();
     const std::span<const Label> order = cells.sortedIndices();
-    const std::span<const Label> cellOf = cells.cellOfParticles();
     const auto nl = static_cast<Label>(n);
 
     // Face slack in cell units: 8 u (n_k + 1) bounds twice the rounding error of the grid
@@ -134,28 +136,46 @@ void NeighbourList::build(const CellList& cells, std::span<const Vector> positio
 
     offsets_.resize(n + 1);
     offsets_[0] = 0;
+    sortedPositions_.resize(n);
+    if (masked)
+        sortedActive_.resize(n);
 
-    // Pass 1: count. Particles are visited in cell order for locality; each writes only its
+    // Pass 0: positions (and activity) in cell order, so that every stencil row is one
+    // contiguous run of memory whatever the particle order.
+    Vector* const xs = sortedPositions_.data();
+    std::uint8_t* const as = masked ? sortedActive_.data() : nullptr;
+    FVP_OMP_PARALLEL_FOR
+    for (Label k = 0; k < nl; ++k) {
+        const auto i = static_cast<std::size_t>(order[static_cast<std::size_t>(k)]);
+        xs[k] = positions[i];
+        if (as)
+            as[k] = active[i] != 0 ? 1 : 0;
+    }
+
+    // Pass 1: count. Particles are visited in cell order (k) for locality; each writes only its
     // own count, so the result does not depend on the schedule. Branch-free: the particle
     // itself (r2 = 0) is counted and taken off at the end.
     FVP_OMP_PARALLEL_FOR
     for (Label k = 0; k < nl; ++k) {
         const auto i = static_cast<std::size_t>(order[static_cast<std::size_t>(k)]);
         Label count = 0;
-        if (!masked || active[i]) {
-            const Vector xi = positions[i];
-            forEachStencilRow(cells, xi, cellOf[i], slack, [&](std::span<const Label> candidates) {
-                if (masked) {
-                    for (const Label j : candidates)
-                        count += static_cast<Label>(
-                            (squaredDistance(xi, positions[static_cast<std::size_t>(j)]) <= maxR2) &
-                            (active[static_cast<std::size_t>(j)] != 0));
-                } else {
-                    for (const Label j : candidates)
-                        count += static_cast<Label>(
-                            squaredDistance(xi, positions[static_cast<std::size_t>(j)]) <= maxR2);
-                }
-            });
+        if (!as || as[k]) {
+            const Vector xi = xs[k];
+            forEachStencilRow(
+                cells, xi, cells.cellOf(static_cast<Label>(i)), slack, [&](Label b, Label e) {
+                    // A local accumulator of exact small integers in double vectorises with
+                    // SSE2 (an int64 sum of comparison results does not).
+                    double rowCount = 0.0;
+                    if (as) {
+                        for (Label m = b; m < e; ++m)
+                            rowCount +=
+                                (squaredDistance(xi, xs[m]) <= maxR2) & (as[m] != 0) ? 1.0 : 0.0;
+                    } else {
+                        for (Label m = b; m < e; ++m)
+                            rowCount += squaredDistance(xi, xs[m]) <= maxR2 ? 1.0 : 0.0;
+                    }
+                    count += static_cast<Label>(rowCount);
+                });
             --count;
         }
         offsets_[i + 1] = count;
@@ -188,27 +208,37 @@ void NeighbourList::build(const CellList& cells, std::span<const Vector> positio
     Label* const indices = indices_.data();
     double* const distances = hasDistances_ ? distances_.data() : nullptr;
     Vector* const separations = hasSeparations_ ? separations_.data() : nullptr;
+    std::atomic<bool> passesDisagree{false};
     FVP_OMP_PARALLEL_FOR
     for (Label k = 0; k < nl; ++k) {
         const auto i = static_cast<std::size_t>(order[static_cast<std::size_t>(k)]);
         const Label begin = offsets_[i];
-        const Label end = offsets_[i + 1];
-        if (begin == end)
+        const Label count = offsets_[i + 1] - begin;
+        if (count == 0)
             continue;
-        const Vector xi = positions[i];
-        Label* out = indices + begin;
-        forEachStencilRow(cells, xi, cellOf[i], slack, [&](std::span<const Label> candidates) {
-            for (const Label jl : candidates) {
-                const auto j = static_cast<std::size_t>(jl);
-                if (squaredDistance(xi, positions[j]) <= maxR2 && j != i && (!masked || active[j]))
-                    *out++ = jl;
-            }
-        });
+        const Vector xi = xs[k];
+        Label* const seg = indices + begin;
+        // Branch-free compaction: every candidate is written at the next free slot, which only
+        // advances on a neighbour; once all `count` slots are final, writes go to a dummy.
+        Label pos = 0;
+        Label dummy = 0;
+        forEachStencilRow(cells, xi, cells.cellOf(static_cast<Label>(i)), slack,
+                          [&](Label b, Label e) {
+                              for (Label m = b; m < e; ++m) {
+                                  const bool accept = (squaredDistance(xi, xs[m]) <= maxR2) &
+                                                      (m != k) & (!as || as[m] != 0);
+                                  Label* const slot = pos < count ? seg + pos : &dummy;
+                                  *slot = order[static_cast<std::size_t>(m)];
+                                  pos += static_cast<Label>(accept);
+                              }
+                          });
+        if (pos != count) [[unlikely]] // cannot happen unless the two passes round differently
+            passesDisagree.store(true, std::memory_order_relaxed);
         // Already ascending when the particles are ordered by cell (CellList::sortedOrder).
-        if (!std::is_sorted(indices + begin, indices + end))
-            std::sort(indices + begin, indices + end);
+        if (!std::is_sorted(seg, seg + count))
+            std::sort(seg, seg + count);
         if (distances || separations) {
-            for (Label p = begin; p < end; ++p) {
+            for (Label p = begin; p < begin + count; ++p) {
                 const Vector& xj = positions[static_cast<std::size_t>(indices[p])];
                 if (distances)
                     distances[p] = std::sqrt(squaredDistance(xi, xj));
@@ -218,6 +248,11 @@ void NeighbourList::build(const CellList& cells, std::span<const Vector> positio
             }
         }
     }
+    FVP_CHECK(!passesDisagree.load(),
+              InternalError("neighbour list: the count and fill passes found different neighbours",
+                            "NeighbourList::build",
+                            "the distance test must round identically in both passes: do not "
+                            "compile libcore with -ffast-math or -ffp-contract=fast"));
 }
 
 } // namespace fvp

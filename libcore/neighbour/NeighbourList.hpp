@@ -14,7 +14,9 @@
 //   An optional activity mask (one byte per particle, nonzero = active) removes particles:
 //   an inactive particle has no neighbours and is nobody's neighbour.
 //
-//   The build makes two passes over the particles (count, then fill), parallelised with OpenMP.
+//   The build copies the positions into cell order (so that the candidates of a stencil row are
+//   contiguous in memory), then makes two passes over the particles (count, then fill),
+//   parallelised with OpenMP.
 //   Each particle's entries depend only on that particle, so the arrays are bitwise identical for
 //   any thread count. Storage is reused across rebuilds: no allocation unless N or the number of
 //   pairs grows (pair storage grows with 1/8 slack).
@@ -127,6 +129,10 @@ private:
     std::vector<Label> indices_;
     std::vector<double> distances_;   ///< m
     std::vector<Vector> separations_; ///< m
+
+    // Scratch, owned: positions and activity in cell order (contiguous candidate loads).
+    std::vector<Vector> sortedPositions_; ///< m
+    std::vector<std::uint8_t> sortedActive_;
 };
 
 } // namespace fvp

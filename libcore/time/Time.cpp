@@ -102,22 +102,24 @@ double Time::nextDeltaT(double moduleMaxDeltaT, const std::vector<double>& targe
     if (!(dt > 0) || !std::isfinite(dt))
         dt = std::min(deltaT0_, maxDeltaT_);
 
+    // Land exactly on write times and function-object targets with equal steps no longer
+    // than dt (OpenFOAM's rule). endTime only clips the last step, so that a run ending at a
+    // write time and restarted follows the unbroken run's steps exactly.
     std::vector<double> stops(targets);
     stops.push_back(nextWriteTime());
-    stops.push_back(endTime_);
     for (double target : stops) {
         const double remaining = target - value_;
         if (!(remaining > 0) || target >= great)
             continue;
-        // Land exactly on the target with equal steps no longer than dt (OpenFOAM's rule).
         const double nSteps = remaining / dt;
-        if (nSteps < 1.0 + 1e-9) {
+        if (nSteps < 1.0 + 1e-9)
             dt = remaining;
-        } else if (adjust_ || target == endTime_) {
-            const double n = std::ceil(nSteps - 1e-6);
-            dt = std::min(dt, remaining / n);
-        }
+        else if (adjust_)
+            dt = std::min(dt, remaining / std::ceil(nSteps - 1e-6));
     }
+    const double toEnd = endTime_ - value_;
+    if (toEnd > 0 && toEnd < dt * (1.0 + 1e-9))
+        dt = toEnd;
     deltaT_ = dt;
     return dt;
 }

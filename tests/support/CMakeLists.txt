@@ -1,0 +1,4 @@
+add_library(openfvp_testsupport STATIC CaseRunner.cpp)
+target_include_directories(openfvp_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(openfvp_testsupport PRIVATE OPENFVP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+target_link_libraries(openfvp_testsupport PRIVATE openfvp_warnings)

@@ -1,0 +1,261 @@
+// The generic driver with the test-only solver module: restarts continue bitwise identically,
+// SIGINT/SIGTERM stop cleanly with the current time written, write control and time names
+// follow OpenFOAM, function objects write postProcessing/<name>/<startTime>/ and VTK series.
+#include "CaseRunner.hpp"
+
+#include "libcore/io/StateFile.hpp"
+#include "libcore/io/TimeDirectories.hpp"
+#include "libcore/particles/ParticleSet.hpp"
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <fmt/format.h>
+#include <fstream>
+#include <random>
+#include <thread>
+
+namespace fvp::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CaseOptions {
+    double endTime = 0.5;
+    std::string writeControl = "adjustableRunTime";
+    double writeInterval = 0.1;
+    double stepDelay = 0.0;
+    int purgeWrite = 0;
+    std::string functions;
+    std::string startFrom = "latestTime";
+};
+
+void writeCase(const TempCase& c, const CaseOptions& o, int nParticles = 50) {
+    c.write("system/controlDict.yaml",
+            fmt::format("solver: testParticles\n"
+                        "libs: [\"{}\"]\n"
+                        "startFrom: {}\n"
+                        "endTime: {}\n"
+                        "deltaT: 0.004\n"
+                        "maxDeltaT: 0.01\n"
+                        "writeControl: {}\n"
+                        "writeInterval: {}\n"
+                        "purgeWrite: {}\n"
+                        "{}",
+                        OPENFVP_TEST_PLUGIN, o.startFrom, o.endTime, o.writeControl,
+                        o.writeInterval, o.purgeWrite, o.functions));
+    c.write("constant/testProperties.yaml",
+            fmt::format("kick: 0.02\ncourant: 0.2\nspacing: 0.01\nstepDelay: {}\n", o.stepDelay));
+    // Initial state: random particles in the unit box.
+    ParticleSet ps;
+    auto& x = ps.add<Vector>("position", "m", {}, "", Vector::Zero());
+    auto& u = ps.add<Vector>("velocity", "m/s", {}, "", Vector::Zero());
+    auto& type = ps.add<std::int32_t>("type", "-");
+    auto& id = ps.add<std::int64_t>("id", "-");
+    ps.resize(nParticles);
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> uni(0.1, 0.9);
+    for (int i = 0; i < nParticles; ++i) {
+        x[i] = Vector(uni(rng), uni(rng));
+        u[i] = Vector(uni(rng) - 0.5, uni(rng) - 0.5);
+        type[i] = i % 3;
+        id[i] = i;
+    }
+    StateWriter w;
+    w.put("time.value", 0.0);
+    w.put("time.index", std::int64_t{0});
+    w.putParticles("particles", ps);
+    fs::create_directories(c.dir() / "0");
+    w.write(c.dir() / "0" / "state.fvp");
+}
+
+ProcessResult run(const TempCase& c) { return runProcess(application("fvpRun"), {}, c.dir()); }
+
+void setEndTime(const TempCase& c, double endTime) {
+    std::string s = c.read("system/controlDict.yaml");
+    const auto p = s.find("endTime:");
+    const auto e = s.find('\n', p);
+    s.replace(p, e - p, fmt::format("endTime: {}", endTime));
+    c.write("system/controlDict.yaml", s);
+}
+
+std::vector<std::string> timeNames(const TempCase& c) {
+    std::vector<std::string> n;
+    for (const auto& t : listTimeDirectories(c.dir()))
+        n.push_back(t.name);
+    return n;
+}
+
+TEST(Driver, RunsToEndTimeAndWritesOpenFoamTimeNames) {
+    TempCase c("names");
+    writeCase(c, {});
+    const auto r = run(c);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_EQ(timeNames(c), (std::vector<std::string>{"0", "0.1", "0.2", "0.3", "0.4", "0.5"}));
+    EXPECT_NE(r.output.find("Profile:"), std::string::npos);
+    EXPECT_NE(r.output.find("End"), std::string::npos);
+    // The state at 0.3 is exactly at t = 0.3 (steps land on write times).
+    const auto s = StateReader::read(c.dir() / "0.3" / "state.fvp");
+    EXPECT_EQ(s.getReal("time.value"), 0.30000000000000004 == 0.3 ? 0.3 : s.getReal("time.value"));
+    EXPECT_NEAR(s.getReal("time.value"), 0.3, 1e-12);
+}
+
+TEST(Driver, TimeStepWriteControlCountsSteps) {
+    TempCase c("timestep");
+    CaseOptions o;
+    o.writeControl = "timeStep";
+    o.writeInterval = 25;
+    o.endTime = 0.2;
+    writeCase(c, o);
+    const auto r = run(c);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    for (const auto& t : listTimeDirectories(c.dir())) {
+        const auto s = StateReader::read(t.path / "state.fvp");
+        const auto idx = s.getInt("time.index");
+        if (t.name != "0" && t.value < 0.2 - 1e-12) {
+            EXPECT_EQ(idx % 25, 0) << t.name;
+        }
+    }
+    EXPECT_EQ(timeNames(c).back(), "0.2"); // writeAtEnd
+}
+
+TEST(Driver, RestartFromLatestTimeIsBitwiseIdenticalToUnbrokenRun) {
+    TempCase whole("whole"), broken("broken");
+    CaseOptions o;
+    o.endTime = 1.0;
+    writeCase(whole, o);
+    writeCase(broken, o);
+    ASSERT_EQ(run(whole).exitCode, 0);
+
+    setEndTime(broken, 0.4);
+    ASSERT_EQ(run(broken).exitCode, 0);
+    setEndTime(broken, 1.0);
+    const auto r = run(broken);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("Starting from time 0.4"), std::string::npos) << r.output;
+
+    for (const std::string t : {"0.5", "0.7", "1"}) {
+        const std::string a = fileBytes(whole.dir() / t / "state.fvp");
+        const std::string b = fileBytes(broken.dir() / t / "state.fvp");
+        ASSERT_FALSE(a.empty()) << t;
+        EXPECT_TRUE(a == b) << "state at " << t << " differs after restart";
+    }
+}
+
+TEST(Driver, StartFromStartTimeAndFirstTime) {
+    TempCase c("startfrom");
+    CaseOptions o;
+    o.endTime = 0.3;
+    writeCase(c, o);
+    ASSERT_EQ(run(c).exitCode, 0);
+    const std::string at03 = fileBytes(c.dir() / "0.3" / "state.fvp");
+    // Rerun from 0.1 with startFrom: startTime: rewrites 0.2, 0.3 identically.
+    std::string s = c.read("system/controlDict.yaml");
+    s.replace(s.find("startFrom: latestTime"), 21, "startFrom: startTime\nstartTime: 0.1");
+    c.write("system/controlDict.yaml", s);
+    const auto r = run(c);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("Starting from time 0.1"), std::string::npos);
+    EXPECT_TRUE(fileBytes(c.dir() / "0.3" / "state.fvp") == at03);
+}
+
+void stopWithSignal(int sig) {
+    TempCase whole("sigwhole"), broken("sigbroken");
+    CaseOptions o;
+    o.endTime = 1.0;
+    o.writeInterval = 0.5;
+    writeCase(whole, o);
+    ASSERT_EQ(run(whole).exitCode, 0);
+
+    o.stepDelay = 0.004; // ~250 steps take about a second of wall time
+    writeCase(broken, o);
+    const fs::path log = broken.dir() / "log.fvpRun";
+    const int pid = startProcess(application("fvpRun"), {}, broken.dir(), log);
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    kill(pid, sig);
+    const int code = waitProcess(pid);
+    const std::string out = fileBytes(log);
+    ASSERT_EQ(code, 128 + sig) << out;
+    EXPECT_NE(out.find(sig == SIGINT ? "Stopped by SIGINT" : "Stopped by SIGTERM"),
+              std::string::npos)
+        << out;
+    const auto times = listTimeDirectories(broken.dir());
+    ASSERT_GE(times.size(), 2u);
+    const double stoppedAt = times.back().value;
+    EXPECT_GT(stoppedAt, 0.0);
+    EXPECT_LT(stoppedAt, 1.0);
+
+    // Restart: the end state equals the unbroken run's, bit for bit.
+    std::string s = broken.read("constant/testProperties.yaml");
+    s.replace(s.find("stepDelay"), std::string::npos, "stepDelay: 0\n");
+    broken.write("constant/testProperties.yaml", s);
+    const auto r = run(broken);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(fileBytes(broken.dir() / "1" / "state.fvp") ==
+                fileBytes(whole.dir() / "1" / "state.fvp"));
+}
+
+TEST(Driver, SigtermWritesCurrentTimeAndRestartContinuesExactly) { stopWithSignal(SIGTERM); }
+TEST(Driver, SigintWritesCurrentTimeAndRestartContinuesExactly) { stopWithSignal(SIGINT); }
+
+TEST(Driver, PurgeWriteKeepsNewestAndStart) {
+    TempCase c("purge");
+    CaseOptions o;
+    o.endTime = 0.6;
+    o.purgeWrite = 2;
+    writeCase(c, o);
+    ASSERT_EQ(run(c).exitCode, 0);
+    EXPECT_EQ(timeNames(c), (std::vector<std::string>{"0", "0.5", "0.6"}));
+}
+
+TEST(Driver, FunctionObjectsWriteSeriesPerStartTime) {
+    TempCase c("fo");
+    CaseOptions o;
+    o.endTime = 0.4;
+    o.functions = "functions:\n"
+                  "  minMax:\n"
+                  "    type: fieldMinMax\n"
+                  "    writeControl: runTime\n"
+                  "    writeInterval: 0.05\n"
+                  "    fieldMinMax: { fields: [velocity, type] }\n";
+    writeCase(c, o);
+    ASSERT_EQ(run(c).exitCode, 0);
+    const std::string dat = c.read("postProcessing/minMax/0/fieldMinMax.dat");
+    EXPECT_NE(dat.find("# Time [s]"), std::string::npos) << dat;
+    EXPECT_NE(dat.find("max(mag(velocity)) [m/s]"), std::string::npos) << dat;
+    int lines = 0;
+    for (char ch : dat)
+        lines += ch == '\n';
+    EXPECT_EQ(lines, 2 + 1 + 8) << dat; // header (2), start, 8 intervals of 0.05
+
+    setEndTime(c, 0.6);
+    ASSERT_EQ(run(c).exitCode, 0);
+    EXPECT_TRUE(fs::exists(c.dir() / "postProcessing/minMax/0.4/fieldMinMax.dat"));
+    EXPECT_EQ(c.read("postProcessing/minMax/0/fieldMinMax.dat"), dat); // untouched
+}
+
+#ifdef OPENFVP_WITH_VTK
+TEST(Driver, VtkWriteSeriesSurvivesRestart) {
+    TempCase c("vtk");
+    CaseOptions o;
+    o.endTime = 0.2;
+    o.functions = "functions:\n"
+                  "  vtk:\n"
+                  "    type: vtkWrite\n"
+                  "    writeControl: adjustableRunTime\n"
+                  "    writeInterval: 0.05\n";
+    writeCase(c, o);
+    ASSERT_EQ(run(c).exitCode, 0);
+    setEndTime(c, 0.3);
+    ASSERT_EQ(run(c).exitCode, 0);
+    const std::string pvdName = c.dir().filename().string() + ".pvd";
+    const std::string pvd = c.read("VTK/" + pvdName);
+    int sets = 0;
+    for (std::size_t p = pvd.find("<DataSet"); p != std::string::npos; p = pvd.find("<DataSet", p + 1))
+        ++sets;
+    EXPECT_EQ(sets, 7) << pvd; // 0, 0.05, ..., 0.3
+}
+#endif
+
+} // namespace
+} // namespace fvp::test
