@@ -10,4 +10,8 @@ target_compile_definitions(driverTests PRIVATE
     OPENFVP_TEST_PLUGIN="$<TARGET_FILE:testSolverModule>"
     OPENFVP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(driverTests fvpRun fvpInfo testSolverModule)
+if(OPENFVP_WITH_VTK)
+    target_link_libraries(driverTests PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+    add_dependencies(driverTests fvpToVTK)
+endif()
 gtest_discover_tests(driverTests PROPERTIES LABELS driver DISCOVERY_TIMEOUT 60)

@@ -9,6 +9,15 @@
 
 #include <gtest/gtest.h>
 
+#ifdef OPENFVP_WITH_VTK
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+#endif
+
 #include <csignal>
 #include <fmt/format.h>
 #include <fstream>
@@ -254,6 +263,54 @@ TEST(Driver, VtkWriteSeriesSurvivesRestart) {
     for (std::size_t p = pvd.find("<DataSet"); p != std::string::npos; p = pvd.find("<DataSet", p + 1))
         ++sets;
     EXPECT_EQ(sets, 7) << pvd; // 0, 0.05, ..., 0.3
+}
+
+TEST(Driver, FvpToVtkConvertsSavedTimesWithEveryField) {
+    TempCase c("tovtk");
+    CaseOptions o;
+    o.endTime = 0.3;
+    writeCase(c, o, 20);
+    ASSERT_EQ(run(c).exitCode, 0);
+    auto r = runProcess(application("fvpToVTK"), {"--time", "0.1:0.2"}, c.dir());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    r = runProcess(application("fvpToVTK"), {}, c.dir());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const std::string name = c.dir().filename().string();
+    const std::string pvd = c.read("VTK/" + name + ".pvd");
+    for (const std::string t : {"0", "0.1", "0.2", "0.3"})
+        EXPECT_NE(pvd.find("timestep=\"" + t), std::string::npos) << t << "\n" << pvd;
+
+    // The VTU of t = 0.3 holds every field of the state, bit for bit.
+    const auto state = StateReader::read(c.dir() / "0.3" / "state.fvp");
+    ParticleSet ps;
+    state.getParticles("particles", ps);
+    const long index = static_cast<long>(state.getInt("time.index"));
+    vtkNew<vtkXMLUnstructuredGridReader> reader;
+    reader->SetFileName((c.dir() / "VTK" / fmt::format("{}_{}.vtu", name, index)).c_str());
+    reader->Update();
+    vtkUnstructuredGrid* grid = reader->GetOutput();
+    ASSERT_EQ(grid->GetNumberOfPoints(), ps.size());
+    const auto& x = ps.get<Vector>("position");
+    const auto& u = ps.get<Vector>("velocity");
+    const auto& type = ps.get<std::int32_t>("type");
+    const auto& id = ps.get<std::int64_t>("id");
+    auto* vel = grid->GetPointData()->GetArray("velocity");
+    auto* typ = grid->GetPointData()->GetArray("type");
+    auto* ids = grid->GetPointData()->GetArray("id");
+    ASSERT_TRUE(vel && typ && ids);
+    for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i) {
+        double p[3];
+        grid->GetPoint(i, p);
+        EXPECT_EQ(p[0], x[i].x());
+        EXPECT_EQ(p[1], x[i].y());
+        EXPECT_EQ(vel->GetComponent(i, 0), u[i].x());
+        EXPECT_EQ(vel->GetComponent(i, 1), u[i].y());
+        EXPECT_EQ(typ->GetComponent(i, 0), type[i]);
+        EXPECT_EQ(static_cast<std::int64_t>(ids->GetComponent(i, 0)), id[i]);
+    }
+    auto* tv = grid->GetFieldData()->GetArray("TimeValue");
+    ASSERT_TRUE(tv);
+    EXPECT_EQ(tv->GetComponent(0, 0), state.getReal("time.value"));
 }
 #endif
 

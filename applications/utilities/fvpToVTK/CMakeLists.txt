@@ -1,0 +1,3 @@
+if(OPENFVP_WITH_VTK)
+    openfvp_add_application(fvpToVTK SOURCES fvpToVTK.cpp LIBS openfvp_appcommon)
+endif()
