@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include <dlfcn.h>
+
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -83,6 +85,16 @@ YAML::Node parseFile(const fs::path& file, const std::string& display, const Inp
 fs::path etcDirectory() {
     if (const char* env = std::getenv("OPENFVP_ETC"); env && *env)
         return fs::path(env);
+    // An installed libcore finds <prefix>/share/openfvp/etc next to its own lib directory,
+    // wherever the prefix was moved to.
+    Dl_info info{};
+    if (dladdr(reinterpret_cast<void*>(&etcDirectory), &info) && info.dli_fname) {
+        std::error_code ec;
+        const fs::path lib = fs::weakly_canonical(fs::path(info.dli_fname), ec);
+        const fs::path installed = lib.parent_path().parent_path() / "share" / "openfvp" / "etc";
+        if (!ec && fs::is_directory(installed, ec))
+            return installed;
+    }
 #ifdef OPENFVP_SOURCE_ETC_DIR
     if (fs::is_directory(OPENFVP_SOURCE_ETC_DIR))
         return fs::path(OPENFVP_SOURCE_ETC_DIR);

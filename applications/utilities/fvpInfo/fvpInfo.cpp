@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
     bool markdown = false;
     app.add_option("family", family, "model family (e.g. solver, functionObject)");
     app.add_option("name", name, "model name within the family");
-    app.add_option("-l,--lib", libs, "load a plugin library first (repeatable)");
+    app.add_option("-l,--lib", libs, "load a plugin library first (repeatable)")->allow_extra_args(false);
     app.add_flag("--markdown", markdown, "print the reference as Markdown (for docs/)");
     try {
         app.parse(argc, argv);

@@ -1,0 +1,8 @@
+# system/controlDict.yaml of bad-input case 01-yaml-bad-indentation: bad indentation
+solver: testParticles
+libs: ["@TEST_PLUGIN@"]
+endTime: 0.05
+deltaT: 0.001
+  maxDeltaT: 0.01
+writeControl: adjustableRunTime
+writeInterval: 0.01

@@ -1,0 +1,2 @@
+# beside the case copy, outside the case directory
+endTime: 0.05

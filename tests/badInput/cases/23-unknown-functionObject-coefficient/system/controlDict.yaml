@@ -1,0 +1,15 @@
+# system/controlDict.yaml of bad-input case 23-unknown-functionObject-coefficient: misspelt coefficient
+solver: testParticles
+libs: ["@TEST_PLUGIN@"]
+startFrom: latestTime
+endTime: 0.05
+deltaT: 0.001
+maxDeltaT: 0.01
+writeControl: adjustableRunTime
+writeInterval: 0.01
+functions:
+  minMax:
+    type: fieldMinMax
+    fieldMinMax:
+      fields: [velocity]
+      feilds: [type]
