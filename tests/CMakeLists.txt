@@ -18,3 +18,11 @@ foreach(sub install testSolver badInput verification regression tutorials)
         add_subdirectory(${sub})
     endif()
 endforeach()
+
+# docs/reference.md is generated from the parameter declarations and must not drift from them.
+if(OPENFVP_WITH_VTK AND OPENFVP_WITH_SUITESPARSE)
+add_test(NAME docs.referenceIsUpToDate
+    COMMAND ${CMAKE_COMMAND} -DFVPINFO=$<TARGET_FILE:fvpInfo> -DREFERENCE=${PROJECT_SOURCE_DIR}/docs/reference.md
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/checkReference.cmake)
+set_tests_properties(docs.referenceIsUpToDate PROPERTIES LABELS docs)
+endif()
