@@ -4,8 +4,9 @@
 //
 //   build/bin/benchNeighbours --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
-// Arguments of each benchmark: {N, OpenMP threads}. Times are wall-clock (UseRealTime), since
-// the work runs on several threads. Counters:
+// Arguments of each benchmark: {N, OpenMP threads}. "Time" and the counters are wall-clock
+// (UseRealTime), since the work runs on several threads; "CPU" is the CPU time of the whole
+// process (all threads), which on a busy machine is a steadier measure of the work. Counters:
 //   ns_per_particle     wall time of one build divided by N
 //   pairs_per_particle  stored (directed) pairs per particle (28 inside a lattice at 3.1 dl)
 //   items_per_second    particles per second
@@ -170,6 +171,7 @@ void sizesAndThreads(benchmark::internal::Benchmark* b) {
         for (const Label threads : {Label{1}, Label{2}})
             b->Args({n, threads});
     b->ArgNames({"N", "threads"});
+    b->MeasureProcessCPUTime();
     b->UseRealTime();
     b->Unit(benchmark::kMillisecond);
 }
@@ -179,6 +181,7 @@ void sizes(benchmark::internal::Benchmark* b) {
     for (const Label n : {Label{10'000}, Label{100'000}, Label{1'000'000}})
         b->Args({n, 1});
     b->ArgNames({"N", "threads"});
+    b->MeasureProcessCPUTime();
     b->UseRealTime();
     b->Unit(benchmark::kMillisecond);
 }

@@ -2,6 +2,9 @@
 #include "libfvp/registerFvpModels.hpp"
 
 #include "libcore/selection/Registry.hpp"
+#include "libfvp/kernel/FvpAsin.hpp"
+#include "libfvp/kernel/Kernel.hpp"
+#include "libfvp/kernel/Mps.hpp"
 
 namespace fvp {
 
@@ -11,7 +14,11 @@ void registerFvpModels() {
         return;
     done = true;
     RegistrationScope scope("libfvp");
-    // The FVP physics arrives with its own issue; nothing is registered yet.
+
+    // Kernels (family fvpKernel, METHOD §2, §11.1). A 3D build adds fvpSolidAngle here.
+    auto& kernelFactory = KernelFactory::instance();
+    kernelFactory.add<kernels::FvpAsin>("fvpAsin");
+    kernelFactory.add<kernels::Mps>("mps");
 }
 
 } // namespace fvp

@@ -9,6 +9,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <set>
 
 namespace fvp {
@@ -59,6 +60,29 @@ std::string displayName(const fs::path& file, const IncludeRoots& roots) {
     return file.string();
 }
 
+/// yaml-cpp keeps both entries of a repeated key and returns the first: refuse it instead, a
+/// value appended to override an earlier one would otherwise be ignored silently.
+void checkDuplicateKeys(const YAML::Node& node, const std::string& display,
+                        const std::string& keyPath) {
+    if (node.IsMap()) {
+        std::map<std::string, YAML::Mark> seen;
+        for (const auto& kv : node) {
+            const std::string key = kv.first.Scalar();
+            const std::string path = keyPath.empty() ? key : keyPath + "." + key;
+            if (auto it = seen.find(key); it != seen.end())
+                throw InputError(fmt::format("duplicate entry '{}' (first given at line {})", key,
+                                             it->second.line + 1),
+                                 markLocation(kv.first.Mark(), display, path),
+                                 "keep one of the two entries");
+            seen.emplace(key, kv.first.Mark());
+            checkDuplicateKeys(kv.second, display, path);
+        }
+    } else if (node.IsSequence()) {
+        for (std::size_t i = 0; i < node.size(); ++i)
+            checkDuplicateKeys(node[i], display, fmt::format("{}[{}]", keyPath, i));
+    }
+}
+
 YAML::Node parseFile(const fs::path& file, const std::string& display, const InputLocation& from) {
     std::error_code ec;
     if (!fs::exists(file, ec))
@@ -68,7 +92,9 @@ YAML::Node parseFile(const fs::path& file, const std::string& display, const Inp
         throw InputError(fmt::format("'{}' is a directory, not a dictionary file", file.string()),
                          from, "give the path of a .yaml file");
     try {
-        return YAML::LoadFile(file.string());
+        YAML::Node node = YAML::LoadFile(file.string());
+        checkDuplicateKeys(node, display, {});
+        return node;
     } catch (const YAML::ParserException& e) {
         throw InputError(fmt::format("YAML syntax error: {}", e.msg),
                          markLocation(e.mark, display, {}),
@@ -168,6 +194,8 @@ void Dictionary::expandIncludes(const Layer& layer, const IncludeRoots& roots,
                 "'<etc>/...' for a preset shipped with OpenFVP");
         auto source = std::make_shared<Source>(Source{displayName(canon, roots), canon});
         YAML::Node node = parseFile(canon, source->display, incLoc);
+        if (node.IsNull())
+            node = YAML::Node(YAML::NodeType::Map); // an empty preset adds nothing
         if (!node.IsMap())
             throw InputError(fmt::format("included file '{}' is not a mapping of keys", name),
                              incLoc, "an included file must contain 'key: value' entries");
@@ -194,6 +222,7 @@ Dictionary Dictionary::fromString(const std::string& text, const std::string& na
     YAML::Node node;
     try {
         node = YAML::Load(text);
+        checkDuplicateKeys(node, name, {});
     } catch (const YAML::ParserException& e) {
         throw InputError(fmt::format("YAML syntax error: {}", e.msg),
                          markLocation(e.mark, name, {}), "fix the YAML syntax at that line");
@@ -323,8 +352,11 @@ InputLocation Dictionary::location() const {
 InputLocation Dictionary::locationOf(const std::string& key) const {
     const Layer* l = layerWith(key);
     if (!l) {
+        // An absent key is located at its block; at the top of a file, at the file itself.
         InputLocation loc = location();
         loc.keyPath = childPath(key);
+        if (keyPath_.empty())
+            loc.line = loc.column = -1;
         return loc;
     }
     // Point at the key itself, not at its value.
@@ -385,8 +417,11 @@ bool parseDouble(const std::string& text, double& value) {
         t = "-inf";
     const char* first = t.data();
     const char* last = t.data() + t.size();
-    if (first != last && *first == '+')
+    if (first != last && *first == '+') {
         ++first;
+        if (first != last && (*first == '-' || *first == '+'))
+            return false;
+    }
     auto [ptr, ec] = std::from_chars(first, last, value);
     return ec == std::errc() && ptr == last && !t.empty();
 }
@@ -406,8 +441,11 @@ template <> Label Dictionary::as<Label>() const {
     Label v = 0;
     const char* first = t.data();
     const char* last = t.data() + t.size();
-    if (first != last && *first == '+')
+    if (first != last && *first == '+') {
         ++first;
+        if (first != last && (*first == '-' || *first == '+'))
+            conversionError("an integer");
+    }
     auto [ptr, ec] = std::from_chars(first, last, v);
     if (ec == std::errc() && ptr == last && !t.empty())
         return v;

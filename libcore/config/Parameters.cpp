@@ -121,6 +121,14 @@ ParameterSpec& ParameterSpec::defaultValue(ParamValue v) {
     // Integers given for real parameters are fine in declarations.
     if (kind_ == ParamKind::Real && std::holds_alternative<Label>(v))
         v = static_cast<double>(std::get<Label>(v));
+    if (kind_ == ParamKind::Integer && std::holds_alternative<double>(v)) {
+        const double d = std::get<double>(v);
+        FVP_CHECK(std::floor(d) == d,
+                  InternalError(fmt::format("integer parameter '{}' declared with the real "
+                                            "default {}",
+                                            name_, d)));
+        v = static_cast<Label>(d);
+    }
     default_ = std::move(v);
     return *this;
 }
@@ -265,6 +273,11 @@ void readEntryValue(const ParameterSpec& spec, const Dictionary& d, std::optiona
         break;
     case ParamKind::RealList: {
         std::vector<double> v = d.as<std::vector<double>>();
+        if (spec.lengthValue() > 0 && v.size() != spec.lengthValue())
+            throw d.error(fmt::format("'{}' needs {} values, found {}", spec.name(),
+                                      spec.lengthValue(), v.size()),
+                          fmt::format("write {} numbers in brackets: {}", spec.lengthValue(),
+                                      kindPlaceholder(spec)));
         for (std::size_t i = 0; i < v.size(); ++i)
             spec.checkNumber(v[i], d.element(i));
         out = std::move(v);
@@ -333,7 +346,9 @@ ModelChoice readModel(const ParameterSpec& spec, const Dictionary& d,
                                         didYouMean(choice.type, valid)),
                             fmt::format("valid {} models: {}; load a library with 'libs:' in "
                                         "system/controlDict.yaml for others",
-                                        spec.family(), joinSorted(valid)));
+                                        spec.family(),
+                                        valid.empty() ? std::string("(none registered)")
+                                                      : joinSorted(valid)));
 
     std::set<std::string> allowed{"type", choice.type};
     if (spec.wrapperSchema())
@@ -360,10 +375,14 @@ ModelChoice readModel(const ParameterSpec& spec, const Dictionary& d,
         }
     }
     const auto schema = lookup.schema(spec.family(), choice.type);
-    const Dictionary block = d.isMap() ? d.optional(choice.type) : Dictionary();
+    // For the shorthand `damping: viscous` the (absent) block is located at that entry.
+    const Dictionary block = d.optional(choice.type);
     if (!block.isMap())
         throw block.error(fmt::format("coefficients of '{}' must be a block of entries",
-                                      choice.type));
+                                      choice.type),
+                          fmt::format("write them indented below '{}:', e.g. {}: {{ key: value }}; "
+                                      "list them with: fvpInfo {} {}",
+                                      choice.type, choice.type, spec.family(), choice.type));
     choice.coeffs = std::make_shared<ParameterValues>(schema->read(block));
     if (spec.wrapperSchema()) {
         std::set<std::string> ignore{"type", choice.type};
@@ -435,7 +454,7 @@ ParameterValues ParameterValues::fromDictionary(const ParameterSchema& schemaIn,
                 name, fmt::format("missing required entry '{}' ({})", name, spec.docText()),
                 fmt::format("add '{}: {}'{}", name, kindPlaceholder(spec),
                             spec.unitText().empty() ? std::string{}
-                                                    : " in " + spec.unitText()));
+                                                    : " (unit: " + spec.unitText() + ")"));
         }
         out.order_.push_back(name);
         out.entries_.emplace(name, std::move(e));

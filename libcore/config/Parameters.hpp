@@ -85,6 +85,7 @@ public:
     bool isRequired() const { return required_; }
     const std::optional<ParamValue>& defaultVal() const { return default_; }
     const std::vector<std::string>& optionList() const { return options_; }
+    std::size_t lengthValue() const { return length_; }
     const std::string& family() const { return family_; }
     const std::string& defaultModelType() const { return defaultModel_; }
     const std::shared_ptr<const ParameterSchema>& subSchema() const { return sub_; }

@@ -146,6 +146,13 @@ RunResult runCase(const DriverOptions& options, std::ostream& log) {
     else
         time.setStart(start.value, 0);
     log << fmt::format("Starting from time {} ({})\n", start.name, start.path.string());
+    if (time.endTime() < time.value())
+        throw control.error("endTime",
+                            fmt::format("endTime {} s is before the start time {} s (time "
+                                        "directory {})",
+                                        time.endTime(), time.value(), start.name),
+                            "set endTime after the start time, or start from an earlier time "
+                            "(startFrom: startTime)");
 
     RunContext context{runCase, time, timers};
     std::unique_ptr<SolverModule> module =
@@ -161,6 +168,8 @@ RunResult runCase(const DriverOptions& options, std::ostream& log) {
     };
     {
         auto t = timers.scope("functionObjects");
+        for (auto& f : functions)
+            f->check(runState(false));
         for (auto& f : functions)
             f->start(runState(false));
     }

@@ -18,22 +18,18 @@ ParameterSchema FieldMinMax::schema() {
 }
 
 FieldMinMax::FieldMinMax(const ModelChoice& choice, const FunctionObjectContext& context)
-    : FunctionObject(choice, context), fields_(choice.coeffs->words("fields")) {}
+    : FunctionObject(choice, context), fields_(choice.coeffs->words("fields")),
+      coeffs_(choice.coeffs) {}
+
+void FieldMinMax::check(const RunState& state) const {
+    checkFieldNames(state.module.particles(), fields_, *coeffs_, "fields", name());
+}
 
 void FieldMinMax::execute(const RunState& state) {
     const ParticleSet& ps = state.module.particles();
     if (!file_) {
         std::vector<DatColumn> cols;
         for (const auto& f : fields_) {
-            if (!ps.has(f)) {
-                std::vector<std::string> known;
-                for (const auto& g : ps.fields())
-                    known.push_back(g->info.name);
-                throw Error(fmt::format("function object '{}': unknown particle field '{}'.{}",
-                                        name(), f, didYouMean(f, known)),
-                            "system/controlDict.yaml: functions." + name() + ".fieldMinMax.fields",
-                            "available fields: " + joinSorted(known));
-            }
             const auto& info = ps.field(f).info;
             const std::string label = info.type == FieldType::Vec ? "mag(" + f + ")" : f;
             cols.push_back({"min(" + label + ")", info.unit == "-" ? "" : info.unit});

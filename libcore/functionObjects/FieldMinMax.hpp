@@ -24,11 +24,14 @@ public:
     }
     FieldMinMax(const ModelChoice& choice, const FunctionObjectContext& context);
 
+    void check(const RunState& state) const override;
+
 protected:
     void execute(const RunState& state) override;
 
 private:
     std::vector<std::string> fields_;
+    std::shared_ptr<const ParameterValues> coeffs_;
     std::unique_ptr<DatFile> file_;
 };
 

@@ -1,6 +1,8 @@
 #include "libcore/functionObjects/FunctionObject.hpp"
 
 #include "libcore/driver/Case.hpp"
+#include "libcore/particles/ParticleSet.hpp"
+#include "libcore/util/Strings.hpp"
 
 #include <fmt/format.h>
 
@@ -27,6 +29,8 @@ FunctionObject::FunctionObject(const ModelChoice& choice, const FunctionObjectCo
 fs::path FunctionObject::outputDir(const RunState& state) const {
     return state.runCase.postProcessingDir(name_, state.startTimeName);
 }
+
+void FunctionObject::check(const RunState&) const {}
 
 void FunctionObject::start(const RunState& state) {
     lastTimeSlot_ = static_cast<long>(std::floor(state.time / interval_ + 1e-9));
@@ -107,6 +111,20 @@ void DatFile::write(double time, const std::vector<double>& values) {
     if (!out_)
         throw IoError(fmt::format("writing '{}' failed", path_.string()), path_.string(),
                       "check the free disk space");
+}
+
+void checkFieldNames(const ParticleSet& particles, const std::vector<std::string>& names,
+                     const ParameterValues& coeffs, const std::string& key,
+                     const std::string& objectName) {
+    std::vector<std::string> known;
+    for (const auto& g : particles.fields())
+        known.push_back(g->info.name);
+    for (const auto& n : names)
+        if (!particles.has(n))
+            throw coeffs.error(key,
+                               fmt::format("function object '{}': unknown particle field '{}'.{}",
+                                           objectName, n, didYouMean(n, known)),
+                               "available fields: " + joinSorted(known));
 }
 
 std::vector<std::unique_ptr<FunctionObject>>

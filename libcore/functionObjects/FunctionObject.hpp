@@ -23,6 +23,7 @@
 namespace fvp {
 
 class Case;
+class ParticleSet;
 class SolverModule;
 
 /// What a function object sees when it executes.
@@ -58,6 +59,9 @@ public:
     const std::string& type() const { return type_; }
     bool enabled() const { return enabled_; }
 
+    /// Called for every object before any of them runs: validate the inputs that depend on the
+    /// solver (field names, bodies) and throw InputError, so a bad entry writes nothing.
+    virtual void check(const RunState& state) const;
     /// Called once before the first step, with the start state.
     virtual void start(const RunState& state);
     /// Called after every step; executes when the write control says so.
@@ -111,6 +115,11 @@ private:
     std::vector<DatColumn> columns_;
     std::ofstream out_;
 };
+
+/// InputError at `coeffs.key` unless every name is a field of `particles`.
+void checkFieldNames(const ParticleSet& particles, const std::vector<std::string>& names,
+                     const ParameterValues& coeffs, const std::string& key,
+                     const std::string& objectName);
 
 /// Build the function objects of a `functions:` block.
 std::vector<std::unique_ptr<FunctionObject>>

@@ -11,6 +11,7 @@
 #include <limits>
 
 #ifdef _OPENMP
+#include <omp.h>
 #define FVP_OMP_PARALLEL_FOR _Pragma("omp parallel for schedule(static)")
 #else
 #define FVP_OMP_PARALLEL_FOR
@@ -82,6 +83,23 @@ inline double largestSquaredDistanceBelow(double radius) {
     while (std::sqrt(std::nextafter(r2, great)) < radius)
         r2 = std::nextafter(r2, great);
     return r2;
+}
+
+/// Upper bound of the OpenMP team size, and this thread's index in the team.
+inline std::size_t maxThreads() {
+#ifdef _OPENMP
+    return static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
+#else
+    return 1;
+#endif
+}
+
+inline std::size_t threadIndex() {
+#ifdef _OPENMP
+    return static_cast<std::size_t>(omp_get_thread_num());
+#else
+    return 0;
+#endif
 }
 
 } // namespace
@@ -204,10 +222,16 @@ void NeighbourList::build(const CellList& cells, std::span<const Vector> positio
     if (hasSeparations_)
         ensure(separations_);
 
+    // Per-thread scratch for the cell-order positions m of one particle's neighbours.
+    const auto stride = static_cast<std::size_t>(maxCount);
+    if (scratch_.size() < maxThreads() * stride)
+        scratch_.resize(maxThreads() * stride);
+
     // Pass 2: fill, sort each particle's neighbours, then store the geometry.
     Label* const indices = indices_.data();
     double* const distances = hasDistances_ ? distances_.data() : nullptr;
     Vector* const separations = hasSeparations_ ? separations_.data() : nullptr;
+    const Label* const orderData = order.data();
     std::atomic<bool> passesDisagree{false};
     FVP_OMP_PARALLEL_FOR
     for (Label k = 0; k < nl; ++k) {
@@ -218,7 +242,8 @@ void NeighbourList::build(const CellList& cells, std::span<const Vector> positio
             continue;
         const Vector xi = xs[k];
         Label* const seg = indices + begin;
-        // Branch-free compaction: every candidate is written at the next free slot, which only
+        Label* const cand = scratch_.data() + threadIndex() * stride;
+        // Branch-free compaction: every candidate m is written at the next free slot, which only
         // advances on a neighbour; once all `count` slots are final, writes go to a dummy.
         Label pos = 0;
         Label dummy = 0;
@@ -227,24 +252,34 @@ void NeighbourList::build(const CellList& cells, std::span<const Vector> positio
                               for (Label m = b; m < e; ++m) {
                                   const bool accept = (squaredDistance(xi, xs[m]) <= maxR2) &
                                                       (m != k) & (!as || as[m] != 0);
-                                  Label* const slot = pos < count ? seg + pos : &dummy;
-                                  *slot = order[static_cast<std::size_t>(m)];
+                                  Label* const slot = pos < count ? cand + pos : &dummy;
+                                  *slot = m;
                                   pos += static_cast<Label>(accept);
                               }
                           });
         if (pos != count) [[unlikely]] // cannot happen unless the two passes round differently
             passesDisagree.store(true, std::memory_order_relaxed);
-        // Already ascending when the particles are ordered by cell (CellList::sortedOrder).
-        if (!std::is_sorted(seg, seg + count))
-            std::sort(seg, seg + count);
-        if (distances || separations) {
-            for (Label p = begin; p < begin + count; ++p) {
-                const Vector& xj = positions[static_cast<std::size_t>(indices[p])];
-                if (distances)
-                    distances[p] = std::sqrt(squaredDistance(xi, xj));
-                if (separations)
-                    for (int d = 0; d < dim; ++d)
-                        separations[p][d] = xj[d] - xi[d];
+        for (Label p = 0; p < count; ++p)
+            seg[p] = orderData[cand[p]];
+        // Already ascending when the particles are ordered by cell (CellList::sortedOrder);
+        // otherwise sort the candidates by original index (the keys are nearby in memory).
+        if (!std::is_sorted(seg, seg + count)) {
+            std::sort(cand, cand + count,
+                      [orderData](Label a, Label b) { return orderData[a] < orderData[b]; });
+            for (Label p = 0; p < count; ++p)
+                seg[p] = orderData[cand[p]];
+        }
+        // Geometry from the cell-ordered copy: the rows were just read, so these are cache hits
+        // whatever the particle order.
+        if (distances) {
+            for (Label p = 0; p < count; ++p)
+                distances[begin + p] = std::sqrt(squaredDistance(xi, xs[cand[p]]));
+        }
+        if (separations) {
+            for (Label p = 0; p < count; ++p) {
+                const Vector& xj = xs[cand[p]];
+                for (int d = 0; d < dim; ++d)
+                    separations[begin + p][d] = xj[d] - xi[d];
             }
         }
     }

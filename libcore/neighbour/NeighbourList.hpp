@@ -18,8 +18,10 @@
 //   contiguous in memory), then makes two passes over the particles (count, then fill),
 //   parallelised with OpenMP.
 //   Each particle's entries depend only on that particle, so the arrays are bitwise identical for
-//   any thread count. Storage is reused across rebuilds: no allocation unless N or the number of
-//   pairs grows (pair storage grows with 1/8 slack).
+//   any thread count. Storage is reused across rebuilds: no allocation unless N, the number of
+//   pairs (pair storage grows with 1/8 slack) or maxNeighbours() x threads (scratch) grows.
+//   Memory: 32 bytes per stored pair with distances and separations (8 without), plus
+//   about 40 bytes per particle.
 //
 // Usage
 //   CellList cells;             cells.build(x, re);
@@ -133,6 +135,7 @@ private:
     // Scratch, owned: positions and activity in cell order (contiguous candidate loads).
     std::vector<Vector> sortedPositions_; ///< m
     std::vector<std::uint8_t> sortedActive_;
+    std::vector<Label> scratch_; ///< per-thread candidate buffers, maxNeighbours each
 };
 
 } // namespace fvp

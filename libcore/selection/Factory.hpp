@@ -50,8 +50,7 @@ public:
             throw Error(fmt::format("{} model '{}' is registered twice: by {} and by {}",
                                     Base::familyName(), name, it->second.origin, origin),
                         "model registration",
-                        "rename the model in one of the libraries, or remove one of them from "
-                        "'libs:' in system/controlDict.yaml");
+                        "rename the model in one of the libraries, or load only one of them");
         entries_.emplace(name, Entry{std::move(create), std::move(description),
                                      std::make_shared<const ParameterSchema>(std::move(schema)),
                                      origin});

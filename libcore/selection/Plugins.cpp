@@ -83,12 +83,19 @@ void loadPlugin(const std::string& name, const fs::path& caseDir, const InputLoc
                         OPENFVP_PLUGIN_SYMBOL),
             where,
             "define it in the plugin with OPENFVP_PLUGIN_REGISTER { ... } (see "
-            "libcore/selection/Plugins.hpp), or remove the library from 'libs:'");
+            "libcore/selection/Plugins.hpp), or do not load this library");
     }
     loaded().push_back(id);
     RegistrationScope scope(fmt::format("plugin {}", used));
     auto registerFn = reinterpret_cast<void (*)()>(sym);
-    registerFn();
+    try {
+        registerFn();
+    } catch (const InputError&) {
+        throw;
+    } catch (const Error& e) {
+        // e.g. a name registered twice: point at the entry that loaded the library.
+        throw InputError(e.message(), where, e.hint());
+    }
 }
 
 void loadPlugins(const Dictionary& libs, const fs::path& caseDir) {

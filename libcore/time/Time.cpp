@@ -170,10 +170,10 @@ void Time::readState(const StateReader& state) {
     index_ = static_cast<long>(state.getInt("time.index"));
     if (state.has("time.deltaT"))
         deltaT_ = state.getReal("time.deltaT");
-    if (state.has("time.writeIndex"))
-        writeIndex_ = static_cast<long>(state.getInt("time.writeIndex"));
-    else
-        setStart(value_, index_);
+    // Write times are multiples of the *current* writeInterval, so a restart that changes it
+    // writes on the new multiples; for an unchanged interval this equals the stored count.
+    if (writeControl_ != WriteControl::TimeStep)
+        writeIndex_ = static_cast<long>(std::floor(value_ / writeInterval_ + 1e-9));
     writeTime_ = false;
 }
 

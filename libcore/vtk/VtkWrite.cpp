@@ -25,11 +25,16 @@ fs::path pvdPath(const FunctionObjectContext& ctx, const fs::path& dir) {
 
 VtkWrite::VtkWrite(const ModelChoice& choice, const FunctionObjectContext& context)
     : FunctionObject(choice, context), fields_(choice.coeffs->words("fields")),
+      coeffs_(choice.coeffs),
       dir_(choice.coeffs->string("directory")),
       pvd_(fs::exists(pvdPath(context, dir_)) ? PvdCollection::read(pvdPath(context, dir_))
                                               : PvdCollection(pvdPath(context, dir_))) {
     // Keep the series written before this run's start; this run writes the rest again.
     pvd_.truncateFrom(context.startTime);
+}
+
+void VtkWrite::check(const RunState& state) const {
+    checkFieldNames(state.module.particles(), fields_, *coeffs_, "fields", name());
 }
 
 void VtkWrite::execute(const RunState& state) {

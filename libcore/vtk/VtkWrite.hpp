@@ -26,11 +26,14 @@ public:
     }
     VtkWrite(const ModelChoice& choice, const FunctionObjectContext& context);
 
+    void check(const RunState& state) const override;
+
 protected:
     void execute(const RunState& state) override;
 
 private:
     std::vector<std::string> fields_;
+    std::shared_ptr<const ParameterValues> coeffs_;
     std::filesystem::path dir_;
     PvdCollection pvd_;
 };

@@ -37,4 +37,8 @@ foreach(dir ${case_dirs})
         LABELS badInput
         TIMEOUT 20
         REQUIRED_FILES "$<TARGET_FILE:fvpRun>;$<TARGET_FILE:fvpInfo>;$<TARGET_FILE:makeTestState>;$<TARGET_FILE:testSolverModule>;$<TARGET_FILE:noRegistration>;$<TARGET_FILE:duplicateModel>")
+    # Cases that use the vtkWrite function object need the VTK build.
+    if(EXISTS ${dir}/needsVtk AND NOT OPENFVP_WITH_VTK)
+        set_tests_properties(badInput.${name} PROPERTIES DISABLED TRUE)
+    endif()
 endforeach()

@@ -11,9 +11,9 @@
 # Blank lines and lines starting with '#' are ignored.
 #
 # The case is copied to a temporary directory (the copy is the working directory of the app).
-# Control files (expected, nostate, corruptstate, truncatedstate, outside/) are not copied; the
-# contents of outside/ are put beside the copy, i.e. outside the case directory. In every text
-# file and in the command the placeholders are replaced:
+# Control files (expected, nostate, corruptstate, truncatedstate, needsVtk, outside/) are not
+# copied; the contents of outside/ are put beside the copy, i.e. outside the case directory.
+# In every text file and in the command the placeholders are replaced:
 #   @TEST_PLUGIN@   <pluginDir>/libtestSolverModule.so  (the testParticles solver module)
 #   @NOREG_PLUGIN@  <pluginDir>/libnoRegistration.so    (exports no registration function)
 #   @DUP_PLUGIN@    <pluginDir>/libduplicateModel.so    (registers fieldMinMax a second time)
@@ -32,11 +32,20 @@ set -u
 die() { echo "runBadInput.sh: $*" >&2; exit 2; }
 
 [[ $# -eq 4 ]] || die "usage: runBadInput.sh <caseDir> <binDir> <pluginDir> <makeTestState>"
-caseDir=$(cd "$1" 2>/dev/null && pwd) || die "case directory '$1' does not exist"
-binDir=$(cd "$2" 2>/dev/null && pwd) || die "bin directory '$2' does not exist"
-pluginDir=$(cd "$3" 2>/dev/null && pwd) || die "plugin directory '$3' does not exist"
-makeTestState=$4
-caseName=$(basename "$caseDir")
+absolute() { # absolute path without a trailing slash (no subshell: forks are slow)
+    local p=$1
+    [[ $p == /* ]] || p=$PWD/$p
+    while [[ $p == */ && $p != / ]]; do p=${p%/}; done
+    printf -v REPLY '%s' "$p"
+}
+[[ -d $1 ]] || die "case directory '$1' does not exist"
+[[ -d $2 ]] || die "bin directory '$2' does not exist"
+[[ -d $3 ]] || die "plugin directory '$3' does not exist"
+absolute "$1"; caseDir=$REPLY
+absolute "$2"; binDir=$REPLY
+absolute "$3"; pluginDir=$REPLY
+absolute "$4"; makeTestState=$REPLY
+caseName=${caseDir##*/}
 expectedFile=$caseDir/expected
 
 [[ -f $expectedFile ]] || die "$caseName: no 'expected' file in $caseDir"
@@ -62,7 +71,7 @@ while IFS= read -r line || [[ -n $line ]]; do
     command:*) [[ -z $command ]] || die "$expectedFile:$lineNo: second 'command:'"
                command=${line#command:} ;;
     exit:*)    [[ -z $expectedExit ]] || die "$expectedFile:$lineNo: second 'exit:'"
-               expectedExit=$(echo "${line#exit:}" | tr -d '[:space:]') ;;
+               expectedExit=${line#exit:}; expectedExit=${expectedExit//[[:space:]]/} ;;
     match:*)   re=${line#match:}; re=${re# }; matches+=("$re") ;;
     nomatch:*) re=${line#nomatch:}; re=${re# }; nomatches+=("$re") ;;
     *) die "$expectedFile:$lineNo: expected 'command:', 'exit:', 'match:' or 'nomatch:', found: $line" ;;
@@ -73,22 +82,24 @@ done <"$expectedFile"
 [[ ${#matches[@]} -gt 0 ]] || die "$expectedFile: at least one 'match:' line is required"
 
 # -- make the case copy ---------------------------------------------------------------------------
+# $tmp holds the case copy, whatever outside/ holds, and (in .meta/) the harness's own files.
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/badInput.XXXXXX") || die "mktemp failed"
-meta=$(mktemp -d "${TMPDIR:-/tmp}/badInputMeta.XXXXXX") || die "mktemp failed"
+meta=$tmp/.meta
+mkdir -p "$meta"
 cleanup() {
     if [[ -n ${KEEP_BAD_INPUT_CASES:-} ]]; then
         echo "(kept the case copy in $tmp)"
     else
         rm -rf "$tmp"
     fi
-    rm -rf "$meta"
 }
 trap cleanup EXIT
 
 work=$tmp/$caseName
 mkdir -p "$work"
 cp -a "$caseDir/." "$work/" || die "cannot copy $caseDir"
-rm -rf "$work/expected" "$work/nostate" "$work/corruptstate" "$work/truncatedstate" "$work/outside"
+rm -rf "$work/expected" "$work/nostate" "$work/corruptstate" "$work/truncatedstate" \
+    "$work/needsVtk" "$work/outside"
 if [[ -d $caseDir/outside ]]; then
     cp -a "$caseDir/outside/." "$tmp/" || die "cannot copy $caseDir/outside"
 fi
@@ -101,13 +112,19 @@ substitute() {
     s=${s//@CASE@/$work}
     printf '%s' "$s"
 }
-escapeSed() { printf '%s' "$1" | sed -e 's/[\/&|]/\\&/g'; }
-sedScript="s|@TEST_PLUGIN@|$(escapeSed "$testPlugin")|g;s|@NOREG_PLUGIN@|$(escapeSed "$noRegPlugin")|g;s|@DUP_PLUGIN@|$(escapeSed "$dupPlugin")|g;s|@CASE@|$(escapeSed "$work")|g"
-while IFS= read -r -d '' f; do
-    if grep -Iq . "$f" 2>/dev/null; then # text files only
-        sed -i -e "$sedScript" "$f" || die "cannot substitute placeholders in $f"
-    fi
-done < <(find "$tmp" -type f -print0)
+escapeSed() { # quote \ & | for the replacement part of s|||
+    local s=${1//\\/\\\\}
+    s=${s//&/\\&}
+    REPLY=${s//|/\\|}
+}
+sedScript=""
+for pair in "TEST_PLUGIN=$testPlugin" "NOREG_PLUGIN=$noRegPlugin" "DUP_PLUGIN=$dupPlugin" "CASE=$work"; do
+    escapeSed "${pair#*=}"
+    sedScript+="s|@${pair%%=*}@|$REPLY|g;"
+done
+# Text files (grep -I skips binary ones) that hold a placeholder.
+grep -rlIZ -e @TEST_PLUGIN@ -e @NOREG_PLUGIN@ -e @DUP_PLUGIN@ -e @CASE@ --exclude-dir=.meta "$tmp" |
+    xargs -0 -r sed -i -e "$sedScript" || die "cannot substitute the placeholders"
 
 # -- initial state --------------------------------------------------------------------------------
 if [[ -e $caseDir/nostate ]]; then
@@ -123,18 +140,11 @@ else
 fi
 
 # -- snapshot, run, snapshot ----------------------------------------------------------------------
-snapshot() { # one line per entry: checksum (or kind) and path
-    (cd "$work" && find . -mindepth 1 -print0 | sort -z | while IFS= read -r -d '' p; do
-        if [[ -L $p ]]; then
-            echo "symlink -> $(readlink "$p")  $p"
-        elif [[ -f $p ]]; then
-            md5sum "$p"
-        elif [[ -d $p ]]; then
-            echo "directory                         $p"
-        else
-            echo "other                             $p"
-        fi
-    done)
+snapshot() { # one line per entry, sorted by path: md5 checksum (files) or kind, then the path
+    (cd "$work" && find . -mindepth 1 \( -type f -exec md5sum {} + \) \
+        -o \( -type d -printf '[directory]                       %p\n' \) \
+        -o \( -type l -printf '[symlink to %l]  %p\n' \) \
+        -o -printf '[other: %y]                      %p\n' | LC_ALL=C sort -b -k2)
 }
 snapshot >"$meta/before"
 
@@ -143,10 +153,11 @@ app=${argv[0]}
 args=("${argv[@]:1}")
 [[ $app != */* && -x $binDir/$app ]] || die "$caseName: '$app' is not a program in $binDir"
 
-start=$(date +%s.%N)
+start=${EPOCHREALTIME/./}
 (cd "$work" && CI=1 timeout 15 "$binDir/$app" "${args[@]}") >"$meta/output" 2>&1
 actualExit=$?
-elapsed=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.2f", b - a }')
+elapsed=$(( (${EPOCHREALTIME/./} - start) / 10000 ))
+printf -v elapsed '%d.%02d' $((elapsed / 100)) $((elapsed % 100))
 
 snapshot >"$meta/after"
 
@@ -157,25 +168,37 @@ if [[ $actualExit -ne $expectedExit ]]; then
     [[ $actualExit -eq 124 ]] && note=" (timed out after 15 s)"
     failures+=("exit code: expected $expectedExit, got $actualExit$note")
 fi
+mapfile -t outputLines <"$meta/output"
+matchesSomeLine() { # bash's =~ is POSIX extended regex matching, like grep -E, line by line
+    local l
+    for l in "${outputLines[@]}"; do
+        [[ $l =~ $1 ]] && return 0
+    done
+    return 1
+}
+for re in "${matches[@]}" "${nomatches[@]}"; do
+    [[ x =~ $re ]]
+    [[ $? -eq 2 ]] && die "$expectedFile: invalid regex: $re"
+done
 for re in "${matches[@]}"; do
-    grep -Eq -- "$re" "$meta/output"
-    rc=$?
-    [[ $rc -eq 2 ]] && die "$expectedFile: invalid regex: $re"
-    [[ $rc -eq 0 ]] || failures+=("no output line matches: $re")
+    matchesSomeLine "$re" || failures+=("no output line matches: $re")
 done
 for re in "${nomatches[@]}"; do
-    grep -Eq -- "$re" "$meta/output"
-    rc=$?
-    [[ $rc -eq 2 ]] && die "$expectedFile: invalid regex: $re"
-    [[ $rc -eq 1 ]] || failures+=("output must not match, but does: $re")
+    matchesSomeLine "$re" && failures+=("output must not match, but does: $re")
 done
-treeDiff=$(diff -u --label "case before the run" --label "case after the run" \
-    "$meta/before" "$meta/after")
+treeDiff=""
+if [[ $(<"$meta/before") != "$(<"$meta/after")" ]]; then
+    treeDiff=$(diff -u --label "case before the run" --label "case after the run" \
+        "$meta/before" "$meta/after")
+fi
 [[ -z $treeDiff ]] || failures+=("the run changed the case directory (a failing run must leave no files behind)")
 
-echo "== badInput.$caseName: $(substitute "$command" | sed "s|$pluginDir/||g") (${elapsed} s, exit $actualExit)"
+shown=$(substitute "$command")
+echo "== badInput.$caseName:${shown//$pluginDir\//} (${elapsed} s, exit $actualExit)"
 echo "-- output ------------------------------------------------------------------------"
-sed "s|$tmp/||g" "$meta/output"
+for l in "${outputLines[@]}"; do
+    printf '%s\n' "${l//$tmp\//}"
+done
 echo "----------------------------------------------------------------------------------"
 if [[ ${#failures[@]} -eq 0 ]]; then
     echo "PASS: exit $actualExit, ${#matches[@]} match(es), tree unchanged"

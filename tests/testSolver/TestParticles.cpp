@@ -14,7 +14,7 @@
 
 namespace fvp::test {
 
-ParameterSchema TestParticles::schema() {
+ParameterSchema TestParticles::propertiesSchema() {
     ParameterSchema s("testParticles (constant/testProperties.yaml)");
     s.vector("gravity").unit("m/s^2").defaultValue(Vector(0.0, -9.81)).doc("gravity");
     s.vector("boxMin").unit("m").defaultValue(Vector(0.0, 0.0)).doc("lower corner of the box");
@@ -30,7 +30,7 @@ ParameterSchema TestParticles::schema() {
 
 TestParticles::TestParticles(const ModelChoice& choice, RunContext& context)
     : SolverModule(context),
-      props_(schema().read(context.runCase.dictionary("constant/testProperties.yaml"))),
+      props_(propertiesSchema().read(context.runCase.dictionary("constant/testProperties.yaml"))),
       gravity_(props_.vector("gravity")), boxMin_(props_.vector("boxMin")),
       boxMax_(props_.vector("boxMax")), restitution_(props_.real("restitution")),
       kick_(props_.real("kick")), courant_(props_.real("courant")),

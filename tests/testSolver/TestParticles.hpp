@@ -24,7 +24,9 @@ namespace fvp::test {
 
 class TestParticles : public SolverModule {
 public:
-    static ParameterSchema schema();
+    /// Coefficients in controlDict's `solver:` block: none (properties live in constant/).
+    static ParameterSchema schema() { return ParameterSchema("testParticles"); }
+    static ParameterSchema propertiesSchema();
     static std::string description() {
         return "test-only ballistic particles with a random kick and an adaptive step";
     }

@@ -41,9 +41,9 @@ std::optional<InputError> inputErrorOf(const std::function<void()>& f) {
     return std::nullopt;
 }
 
-#define EXPECT_CONTAINS(haystack, needle)                                                         \
-    EXPECT_NE(std::string(haystack).find(needle), std::string::npos)                              \
-        << "'" << (needle) << "' not found in:\n"                                                 \
+#define EXPECT_CONTAINS(haystack, needle)                                                          \
+    EXPECT_NE(std::string(haystack).find(needle), std::string::npos)                               \
+        << "'" << (needle) << "' not found in:\n"                                                  \
         << (haystack)
 
 /// A fresh case directory and a sibling "outside" directory, removed afterwards.
@@ -182,12 +182,18 @@ TEST(DictionaryParse, MergedEchoesTheInput) {
 }
 
 TEST(DictionaryParse, DuplicateKeyIsAnError) {
-    GTEST_SKIP() << "BUG: Dictionary::fromString/fromFile accept a key written twice in one "
-                    "mapping ('a: 1\\na: 2') and silently use the first value (1); expected an "
-                    "InputError naming the duplicated key and its line";
-    auto e = inputErrorOf([] { (void)parse("a: 1\na: 2\n"); });
+    auto e = inputErrorOf([] { (void)parse("a: 1\nb: 2\na: 3\n"); });
     ASSERT_TRUE(e);
     EXPECT_CONTAINS(e->message(), "'a'");
+    EXPECT_EQ(e->location().file, "test.yaml");
+    EXPECT_EQ(e->location().line, 3);
+    EXPECT_EQ(e->location().keyPath, "a");
+    auto nested = inputErrorOf([] { (void)parse("b:\n  c: 1\n  c: 2\n"); });
+    ASSERT_TRUE(nested);
+    EXPECT_EQ(nested->location().keyPath, "b.c");
+    EXPECT_EQ(nested->location().line, 3);
+    // The same key in different blocks is fine.
+    EXPECT_NO_THROW((void)parse("a: {x: 1}\nb: {x: 2}\n"));
 }
 
 // -- locations ------------------------------------------------------------------------------------
@@ -210,7 +216,7 @@ TEST(DictionaryLocation, KeysHaveOneBasedLineAndColumn) {
     const Dictionary e = d.at("b").at("d").at("e");
     EXPECT_EQ(e.keyPath(), "b.d.e");
     EXPECT_EQ(e.location().line, 5);
-    EXPECT_EQ(e.location().column, 8); // the value
+    EXPECT_EQ(e.location().column, 8);                      // the value
     EXPECT_EQ(d.at("b").at("d").locationOf("e").column, 5); // the key
     EXPECT_EQ(d.childPath("z"), "z");
     EXPECT_EQ(d.at("b").childPath("z"), "b.z");
@@ -314,10 +320,6 @@ TEST(DictionaryConvert, RealErrors) {
 }
 
 TEST(DictionaryConvert, DoubleSignIsRejected) {
-    GTEST_SKIP() << "BUG: Dictionary::as<double>() and as<Label>() (libcore/config/"
-                    "Dictionary.cpp) strip one leading '+' and then let std::from_chars accept "
-                    "a '-': 'x: +-5' reads as -5 instead of 'expected a real number, found "
-                    "'+-5''";
     const Dictionary d = parse("x: +-5\n");
     auto e = inputErrorOf([&] { (void)d.get<double>("x"); });
     ASSERT_TRUE(e);
@@ -376,8 +378,8 @@ TEST(DictionaryConvert, BoolWords) {
         const char* key;
         const char* found;
     };
-    for (const Case& c : {Case{"a", "'maybe'"}, Case{"b", "'1'"}, Case{"c", "a list"},
-                          Case{"d", "nothing"}}) {
+    for (const Case& c :
+         {Case{"a", "'maybe'"}, Case{"b", "'1'"}, Case{"c", "a list"}, Case{"d", "nothing"}}) {
         auto e = inputErrorOf([&] { (void)bad.get<bool>(c.key); });
         ASSERT_TRUE(e) << c.key;
         EXPECT_EQ(e->message(), std::string("expected true or false, found ") + c.found);
@@ -534,8 +536,8 @@ TEST_F(DictionaryFiles, IncludeDeepMerge) {
     EXPECT_TRUE(d.at("scalarVsMap").isMap());
     EXPECT_EQ(d.at("scalarVsMap").keys(), (std::vector<std::string>{"y"}));
     // Included entries come first, "include" itself is not an entry.
-    EXPECT_EQ(d.keys(), (std::vector<std::string>{"solver", "list", "s", "onlyBase",
-                                                  "mapVsScalar", "scalarVsMap"}));
+    EXPECT_EQ(d.keys(), (std::vector<std::string>{"solver", "list", "s", "onlyBase", "mapVsScalar",
+                                                  "scalarVsMap"}));
     const YAML::Node m = d.merged();
     EXPECT_EQ(m["solver"]["b"]["d"].as<int>(), 3);
     EXPECT_EQ(m["solver"]["b"]["c"].as<int>(), 5);
@@ -581,6 +583,19 @@ TEST_F(DictionaryFiles, NestedIncludeInsideSubBlock) {
     EXPECT_EQ(spring.at("k").keyPath(), "model.spring.k");
     EXPECT_EQ(spring.at("k").file(), "system/coeffs.yaml");
     EXPECT_EQ(d.at("model").get<std::string>("type"), "spring");
+}
+
+TEST_F(DictionaryFiles, NestedIncludeInIncludedFileIsRelativeToThatFile) {
+    write(caseDir() / "system" / "presets" / "outer.yaml",
+          "block:\n  include: inner.yaml\n  a: 1\n");
+    write(caseDir() / "system" / "presets" / "inner.yaml", "a: 0\nb: 2\n");
+    const Dictionary d = load("main.yaml", "include: presets/outer.yaml\nblock: {c: 3}\n");
+    const Dictionary block = d.at("block");
+    EXPECT_EQ(block.get<Label>("a"), 1);
+    EXPECT_EQ(block.get<Label>("b"), 2);
+    EXPECT_EQ(block.get<Label>("c"), 3);
+    EXPECT_EQ(block.at("b").file(), "system/presets/inner.yaml");
+    EXPECT_EQ(block.at("c").file(), "system/main.yaml");
 }
 
 TEST_F(DictionaryFiles, NestedIncludeInsideSequenceElement) {
@@ -640,15 +655,16 @@ TEST_F(DictionaryFiles, EtcIncludeCannotEscapeEtc) {
     write(outsideDir() / "secret.yaml", "a: 1\n");
     const IncludeRoots r{caseDir(), etcDir()};
     write(caseDir() / "system" / "main.yaml", "include: <etc>/../outside/secret.yaml\n");
-    auto e = inputErrorOf(
-        [&] { (void)Dictionary::fromFile(caseDir() / "system" / "main.yaml", r); });
+    auto e =
+        inputErrorOf([&] { (void)Dictionary::fromFile(caseDir() / "system" / "main.yaml", r); });
     ASSERT_TRUE(e);
     EXPECT_CONTAINS(e->message(), "outside the case directory");
 }
 
 TEST_F(DictionaryFiles, IncludeOutsideCaseRefusedRelative) {
     write(outsideDir() / "other.yaml", "a: 1\n");
-    auto e = inputErrorOf([&] { (void)load("main.yaml", "b: 2\ninclude: ../../outside/other.yaml\n"); });
+    auto e =
+        inputErrorOf([&] { (void)load("main.yaml", "b: 2\ninclude: ../../outside/other.yaml\n"); });
     ASSERT_TRUE(e);
     EXPECT_CONTAINS(e->message(), "include '../../outside/other.yaml' resolves to");
     EXPECT_CONTAINS(e->message(), "outside the case directory and the OpenFVP etc directory");
@@ -753,9 +769,6 @@ TEST_F(DictionaryFiles, BadIncludeEntries) {
 }
 
 TEST_F(DictionaryFiles, IncludeOfEmptyFileIsEmptyMap) {
-    GTEST_SKIP() << "BUG: Dictionary::expandIncludes rejects an included file that is empty or "
-                    "holds only comments ('included file 'empty.yaml' is not a mapping of "
-                    "keys'), while Dictionary::fromFile treats the same file as an empty map";
     write(caseDir() / "system" / "empty.yaml", "# nothing yet\n");
     const Dictionary d = load("main.yaml", "include: empty.yaml\na: 1\n");
     EXPECT_EQ(d.get<Label>("a"), 1);

@@ -93,6 +93,12 @@ int main(int argc, char** argv) {
             fvp::Time::schema().describe(std::cout, "      ");
             return 0;
         }
+        if (!reg.hasFamily(family))
+            throw fvp::InputError(fmt::format("unknown model family '{}'.{}", family,
+                                              fvp::didYouMean(family, reg.familyNames())),
+                                  fvp::InputLocation{"command line", "family", -1, -1},
+                                  "families: " + fvp::join(reg.familyNames()) +
+                                      " (run fvpInfo without arguments to list them)");
         const auto& f = reg.family(family);
         const auto models = f.list();
         if (name.empty()) {
@@ -110,8 +116,12 @@ int main(int argc, char** argv) {
                 return 0;
             }
         }
-        throw fvp::Error(fmt::format("no {} model '{}'.{}", family, name,
-                                     fvp::didYouMean(name, names)),
-                         {}, "registered: " + fvp::join(names));
+        throw fvp::InputError(fmt::format("no {} model '{}'.{}", family, name,
+                                          fvp::didYouMean(name, names)),
+                              fvp::InputLocation{"command line", "name", -1, -1},
+                              fmt::format("registered: {}; a model from a plugin needs "
+                                          "--lib <library>",
+                                          names.empty() ? std::string("(none)")
+                                                        : fvp::join(names)));
     });
 }

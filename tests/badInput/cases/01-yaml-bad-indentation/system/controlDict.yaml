@@ -1,4 +1,4 @@
-# system/controlDict.yaml of bad-input case 01-yaml-bad-indentation: bad indentation
+# Bad-input case 01-yaml-bad-indentation: maxDeltaT indented under deltaT
 solver: testParticles
 libs: ["@TEST_PLUGIN@"]
 endTime: 0.05

@@ -1,4 +1,4 @@
-# system/controlDict.yaml of bad-input case 02-yaml-unclosed-bracket: unclosed bracket
+# Bad-input case 02-yaml-unclosed-bracket: the list of libs is not closed
 solver: testParticles
 libs: ["@TEST_PLUGIN@"
 endTime: 0.05

@@ -1,0 +1,349 @@
+#include "libfvp/operators/Operators.hpp"
+
+#include "libcore/error/Error.hpp"
+#include "libfvp/kernel/Kernel.hpp"
+
+#include <Eigen/Dense>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstddef>
+
+namespace fvp {
+
+namespace {
+
+inline std::size_t at(Label i) {
+    return static_cast<std::size_t>(i);
+}
+
+template <class T> void checkSize(std::span<T> a, Label n, const char* what) {
+    FVP_CHECK(static_cast<Label>(a.size()) == n,
+              InternalError(
+                  fmt::format("FVP operator: {} has {} entries, expected {}", what, a.size(), n)));
+}
+
+/// The arrays of a neighbour list, resolved once per loop.
+struct Lists {
+    std::span<const Label> offsets;
+    std::span<const Label> indices;
+    std::span<const double> distances;
+    std::span<const Vector> separations;
+    std::span<const double> weights;
+
+    explicit Lists(const Stencil& s)
+        : offsets(s.neighbours().offsets()), indices(s.neighbours().indices()),
+          distances(s.neighbours().distances()), separations(s.neighbours().separations()),
+          weights(s.weights()) {}
+
+    std::size_t begin(Label i) const { return at(offsets[at(i)]); }
+    std::size_t end(Label i) const { return at(offsets[at(i) + 1]); }
+    PairGeometry geometry(std::size_t k, const OperatorCoefficients& c) const {
+        return pairGeometry(separations[k], distances[k], weights[k], c);
+    }
+};
+
+Sum viscousSum(WallSlip slip) {
+    return slip == WallSlip::NoSlip ? Sum::ViscousNoSlip : Sum::ViscousFreeSlip;
+}
+
+/// The gradient of every form, with a per-pair factor (1 for a plain gradient, the density
+/// weight for the pressure acceleration) and an overall sign. One instantiation per form keeps
+/// the pair loop free of the form switch.
+template <GradientForm Form, class PairFactor>
+Label gradientLoop(const Stencil& s, const OperatorCoefficients& c, std::span<const double> phi,
+                   const PairFactor& factor, double sign, std::span<Vector> out) {
+    const Lists l(s);
+    const Label n = s.size();
+    Label fallbacks = 0;
+    // Integer counts add associatively: the reduction is thread-count independent.
+#pragma omp parallel for schedule(static) reduction(+ : fallbacks)
+    for (Label i = 0; i < n; ++i) {
+        if (!s.enters(Sum::Pressure, i)) {
+            out[at(i)] = Vector::Zero();
+            continue;
+        }
+        const double phiI = phi[at(i)];
+        double ref = phiI;
+        if constexpr (Form == GradientForm::Pmin) {
+            // p^_i = min(p_i, min_j p_j) over the neighbours of the same sum (dummy excluded).
+            for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
+                const Label j = l.indices[k];
+                if (s.enters(Sum::Pressure, j))
+                    ref = std::min(ref, phi[at(j)]);
+            }
+        }
+        Vector sum = Vector::Zero();
+        CorrectionMatrix b = CorrectionMatrix::Zero();
+        for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
+            const Label j = l.indices[k];
+            if (!s.enters(Sum::Pressure, j))
+                continue;
+            const PairGeometry g = l.geometry(k, c);
+            const double f = factor(i, j);
+            if constexpr (Form == GradientForm::PaperLiteral) {
+                sum += f * pair::gradientLiteral(g, phiI, phi[at(j)], c.radius);
+            } else {
+                sum += f * pair::gradient(g, phi[at(j)], ref);
+            }
+            if constexpr (Form == GradientForm::Corrected)
+                b += pair::correctionMatrix(g);
+        }
+        if constexpr (Form == GradientForm::PaperLiteral) {
+            out[at(i)] = (sign * c.surface) * sum;
+        } else if constexpr (Form == GradientForm::Corrected) {
+            Eigen::SelfAdjointEigenSolver<CorrectionMatrix> eigen;
+            eigen.computeDirect(b, Eigen::EigenvaluesOnly);
+            if (eigen.eigenvalues()(0) >= c.minEigenvalue) {
+                out[at(i)] = sign * b.inverse() * sum;
+            } else {
+                // Truncated stencil (free surface, wall with dummy excluded): B_i is near
+                // singular and its inverse would amplify noise; METHOD §12 falls back to diff.
+                out[at(i)] = (sign * c.gradient) * sum;
+                ++fallbacks;
+            }
+        } else {
+            out[at(i)] = (sign * c.gradient) * sum;
+        }
+    }
+    return fallbacks;
+}
+
+template <class PairFactor>
+GradientStats dispatchGradient(const Stencil& s, const OperatorCoefficients& c, GradientForm form,
+                               std::span<const double> phi, const PairFactor& factor, double sign,
+                               std::span<Vector> out) {
+    GradientStats stats;
+    switch (form) {
+    case GradientForm::Pmin:
+        stats.fallbacks = gradientLoop<GradientForm::Pmin>(s, c, phi, factor, sign, out);
+        break;
+    case GradientForm::Diff:
+        stats.fallbacks = gradientLoop<GradientForm::Diff>(s, c, phi, factor, sign, out);
+        break;
+    case GradientForm::PaperLiteral:
+        stats.fallbacks = gradientLoop<GradientForm::PaperLiteral>(s, c, phi, factor, sign, out);
+        break;
+    case GradientForm::Corrected:
+        stats.fallbacks = gradientLoop<GradientForm::Corrected>(s, c, phi, factor, sign, out);
+        break;
+    }
+    return stats;
+}
+
+} // namespace
+
+Stencil::Stencil(const NeighbourList& neighbours, std::span<const double> weights,
+                 std::span<const std::int32_t> types)
+    : neighbours_(&neighbours), weights_(weights), types_(types) {
+    FVP_CHECK(neighbours.hasDistances() && neighbours.hasSeparations(),
+              InternalError("FVP operators need a neighbour list built with distances and "
+                            "separations"));
+    checkSize(weights, neighbours.totalPairs(), "the pair-weight array");
+    if (!types.empty())
+        checkSize(types, neighbours.size(), "the particle-type array");
+}
+
+namespace ops {
+
+void pairWeights(const Kernel& kernel, const NeighbourList& neighbours, std::span<double> w) {
+    FVP_CHECK(neighbours.hasDistances(),
+              InternalError("pair weights need a neighbour list built with distances"));
+    checkSize(w, neighbours.totalPairs(), "the pair-weight array");
+    const std::span<const double> r = neighbours.distances();
+    const auto pairs = static_cast<Label>(r.size());
+#pragma omp parallel for schedule(static)
+    for (Label k = 0; k < pairs; ++k)
+        w[at(k)] = kernel.weight(r[at(k)]);
+}
+
+void numberDensity(const Stencil& s, std::span<double> n) {
+    const Label np = s.size();
+    checkSize(n, np, "the number-density array");
+    const Lists l(s);
+#pragma omp parallel for schedule(static)
+    for (Label i = 0; i < np; ++i) {
+        double sum = 0.0;
+        if (s.enters(Sum::NumberDensity, i))
+            for (std::size_t k = l.begin(i); k < l.end(i); ++k)
+                if (s.enters(Sum::NumberDensity, l.indices[k]))
+                    sum += l.weights[k];
+        n[at(i)] = sum;
+    }
+}
+
+GradientStats gradient(const Stencil& s, const OperatorCoefficients& c, GradientForm form,
+                       std::span<const double> phi, std::span<Vector> grad) {
+    checkSize(phi, s.size(), "the field");
+    checkSize(grad, s.size(), "the gradient array");
+    const auto one = [](Label, Label) { return 1.0; };
+    return dispatchGradient(s, c, form, phi, one, 1.0, grad);
+}
+
+GradientStats pressureAcceleration(const Stencil& s, const OperatorCoefficients& c,
+                                   GradientForm form, GradientDensity density,
+                                   std::span<const double> p, std::span<const double> rho,
+                                   std::span<Vector> a) {
+    checkSize(p, s.size(), "the pressure array");
+    checkSize(rho, s.size(), "the density array");
+    checkSize(a, s.size(), "the acceleration array");
+    if (density == GradientDensity::Pair) {
+        const auto pairRho = [rho](Label i, Label j) {
+            return pair::densityWeight(rho[at(i)], rho[at(j)]);
+        };
+        return dispatchGradient(s, c, form, p, pairRho, -1.0, a);
+    }
+    const auto ownRho = [rho](Label i, Label) { return 1.0 / rho[at(i)]; };
+    return dispatchGradient(s, c, form, p, ownRho, -1.0, a);
+}
+
+void divergence(const Stencil& s, const OperatorCoefficients& c, std::span<const Vector> u,
+                std::span<double> div) {
+    const Label n = s.size();
+    checkSize(u, n, "the velocity array");
+    checkSize(div, n, "the divergence array");
+    const Lists l(s);
+#pragma omp parallel for schedule(static)
+    for (Label i = 0; i < n; ++i) {
+        double sum = 0.0;
+        if (s.enters(Sum::Pressure, i)) {
+            const Vector& uI = u[at(i)];
+            for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
+                const Label j = l.indices[k];
+                if (s.enters(Sum::Pressure, j))
+                    sum += pair::divergence(l.geometry(k, c), uI, u[at(j)]);
+            }
+        }
+        div[at(i)] = c.gradient * sum;
+    }
+}
+
+void laplacian(const Stencil& s, const OperatorCoefficients& c, Sum set,
+               std::span<const double> phi, std::span<double> lap) {
+    const Label n = s.size();
+    checkSize(phi, n, "the field");
+    checkSize(lap, n, "the Laplacian array");
+    const Lists l(s);
+#pragma omp parallel for schedule(static)
+    for (Label i = 0; i < n; ++i) {
+        double sum = 0.0;
+        if (s.enters(set, i)) {
+            const double phiI = phi[at(i)];
+            for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
+                const Label j = l.indices[k];
+                if (s.enters(set, j))
+                    sum += pair::laplacian(l.geometry(k, c), phiI, phi[at(j)]);
+            }
+        }
+        lap[at(i)] = c.laplacian * sum;
+    }
+}
+
+void ppeCoefficients(const Stencil& s, const OperatorCoefficients& c, std::span<const double> rho,
+                     std::span<double> a) {
+    const Label n = s.size();
+    checkSize(rho, n, "the density array");
+    checkSize(a, s.neighbours().totalPairs(), "the PPE coefficient array");
+    const Lists l(s);
+#pragma omp parallel for schedule(static)
+    for (Label i = 0; i < n; ++i) {
+        const bool in = s.enters(Sum::Pressure, i);
+        for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
+            const Label j = l.indices[k];
+            a[k] = in && s.enters(Sum::Pressure, j)
+                       ? pair::ppeCoefficient(c, l.geometry(k, c), rho[at(i)], rho[at(j)])
+                       : 0.0;
+        }
+    }
+}
+
+void ppeOperator(const Stencil& s, const OperatorCoefficients& c, std::span<const double> rho,
+                 std::span<const double> p, std::span<double> out) {
+    const Label n = s.size();
+    checkSize(rho, n, "the density array");
+    checkSize(p, n, "the pressure array");
+    checkSize(out, n, "the PPE operator array");
+    const Lists l(s);
+#pragma omp parallel for schedule(static)
+    for (Label i = 0; i < n; ++i) {
+        double sum = 0.0;
+        if (s.enters(Sum::Pressure, i)) {
+            for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
+                const Label j = l.indices[k];
+                if (s.enters(Sum::Pressure, j))
+                    sum += pair::ppeCoefficient(c, l.geometry(k, c), rho[at(i)], rho[at(j)]) *
+                           (p[at(j)] - p[at(i)]);
+            }
+        }
+        out[at(i)] = sum;
+    }
+}
+
+void viscousCoefficients(const Stencil& s, const OperatorCoefficients& c, WallSlip slip,
+                         std::span<const double> mu, std::span<double> cij) {
+    const Label n = s.size();
+    checkSize(mu, n, "the viscosity array");
+    checkSize(cij, s.neighbours().totalPairs(), "the viscous coefficient array");
+    const Sum set = viscousSum(slip);
+    const Lists l(s);
+#pragma omp parallel for schedule(static)
+    for (Label i = 0; i < n; ++i) {
+        const bool in = s.enters(set, i);
+        for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
+            const Label j = l.indices[k];
+            cij[k] = in && s.enters(set, j)
+                         ? pair::viscousCoefficient(c, l.geometry(k, c), mu[at(i)], mu[at(j)])
+                         : 0.0;
+        }
+    }
+}
+
+void viscousTerm(const Stencil& s, const OperatorCoefficients& c, WallSlip slip,
+                 std::span<const double> mu, std::span<const Vector> u, std::span<Vector> out) {
+    const Label n = s.size();
+    checkSize(mu, n, "the viscosity array");
+    checkSize(u, n, "the velocity array");
+    checkSize(out, n, "the viscous-term array");
+    const Sum set = viscousSum(slip);
+    const Lists l(s);
+#pragma omp parallel for schedule(static)
+    for (Label i = 0; i < n; ++i) {
+        Vector sum = Vector::Zero();
+        if (s.enters(set, i)) {
+            const Vector& uI = u[at(i)];
+            for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
+                const Label j = l.indices[k];
+                if (s.enters(set, j))
+                    sum += pair::viscousCoefficient(c, l.geometry(k, c), mu[at(i)], mu[at(j)]) *
+                           (u[at(j)] - uI);
+            }
+        }
+        out[at(i)] = sum;
+    }
+}
+
+void numberDensityRate(const Stencil& s, const Kernel& kernel, const OperatorCoefficients& c,
+                       std::span<const Vector> u, std::span<double> rate) {
+    const Label n = s.size();
+    checkSize(u, n, "the velocity array");
+    checkSize(rate, n, "the number-density-rate array");
+    const Lists l(s);
+#pragma omp parallel for schedule(static)
+    for (Label i = 0; i < n; ++i) {
+        double sum = 0.0;
+        if (s.enters(Sum::NumberDensity, i)) {
+            const Vector& uI = u[at(i)];
+            for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
+                const Label j = l.indices[k];
+                if (s.enters(Sum::NumberDensity, j))
+                    sum += pair::numberDensityRate(l.geometry(k, c),
+                                                   kernel.derivative(l.distances[k]), uI, u[at(j)]);
+            }
+        }
+        rate[at(i)] = sum;
+    }
+}
+
+} // namespace ops
+
+} // namespace fvp

@@ -1,4 +1,0 @@
-# constant/testProperties.yaml of bad-input case 06-negative-deltaT
-kick: 0.02
-courant: 0.2
-spacing: 0.01

@@ -1,0 +1,1 @@
+# Bad-input case 12-empty-controlDict: nothing but this comment

@@ -1,9 +1,0 @@
-# system/controlDict.yaml of bad-input case 15-duplicate-model: plugin registers fieldMinMax again
-solver: testParticles
-libs: ["@TEST_PLUGIN@", "@DUP_PLUGIN@"]
-startFrom: latestTime
-endTime: 0.05
-deltaT: 0.001
-maxDeltaT: 0.01
-writeControl: adjustableRunTime
-writeInterval: 0.01

@@ -1,0 +1,2 @@
+# Put beside the case copy by the harness: it exists, but is outside the case.
+endTime: 0.05

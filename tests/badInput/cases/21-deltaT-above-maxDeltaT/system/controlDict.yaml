@@ -1,9 +1,0 @@
-# system/controlDict.yaml of bad-input case 21-deltaT-above-maxDeltaT: deltaT > maxDeltaT
-solver: testParticles
-libs: ["@TEST_PLUGIN@"]
-startFrom: latestTime
-endTime: 0.05
-deltaT: 0.02
-maxDeltaT: 0.01
-writeControl: adjustableRunTime
-writeInterval: 0.01

@@ -1,0 +1,15 @@
+# Bad-input case 29-unknown-functionObject-coefficient: misspelt coefficient of fieldMinMax
+solver: testParticles
+libs: ["@TEST_PLUGIN@"]
+startFrom: latestTime
+endTime: 0.05
+deltaT: 0.001
+maxDeltaT: 0.01
+writeControl: adjustableRunTime
+writeInterval: 0.01
+functions:
+  minMax:
+    type: fieldMinMax
+    fieldMinMax:
+      fields: [velocity]
+      feilds: [type]
