@@ -13,8 +13,8 @@ ParameterSchema Kernel::commonSchema(const std::string& title) {
     ParameterSchema s(title);
     // Below 1 dl a lattice node has no neighbours (n0 = 0); above 10 dl the stencil is far
     // larger than any particle method uses and the lattice sums would be meaningless.
+    // Dimensionless: no unit, shown as "-" like every ratio in the reference.
     s.real("reOverDl")
-        .unit("1")
         .defaultValue(3.1)
         .min(1.0, false)
         .max(10.0)

@@ -23,11 +23,11 @@
 //       kappaL  = 2 / lapX2                                     (lap_norm: lattice)
 //   They depend on r/dl only (up to rounding), so they are resolution independent.
 //
-// Adding a kernel: derive from Kernel, implement profile() and profileDerivative(), call
-// computeLatticeConstants() at the end of the constructor, and register the class in
-// libfvp/registerFvpModels.cpp. The unit tests (tests/fvp) iterate the factory's names and test
-// every registered kernel without further changes; a new 3D kernel (fvpSolidAngle, METHOD §11.1)
-// is registered only when fvp::dim == 3.
+// Adding a kernel: derive from Kernel, build its schema() on commonSchema(), implement
+// profile() and profileDerivative(), call computeLatticeConstants() at the end of the
+// constructor, and register the class in libfvp/registerFvpModels.cpp. The unit tests (tests/fvp)
+// iterate the factory's names and test every registered kernel without further changes; a new 3D
+// kernel (fvpSolidAngle, METHOD §11.1) is registered only when fvp::dim == 3.
 //
 // Usage (system/fvpSchemes.yaml)
 //     kernel:
@@ -37,7 +37,7 @@
 //     auto k = KernelFactory::instance().create(params.model("kernel"), dl);
 //
 // Parameters (every kernel)
-//     reOverDl  1   default 3.1, in (1, 10]   interaction radius r_e in units of dl
+//     reOverDl  -   default 3.1, in (1, 10]   interaction radius r_e in units of dl (dimensionless)
 //
 // References
 //   S. Zhang et al., J. Comput. Phys. 228 (2009) 2552-2565 (eqs. 9-11).

@@ -43,6 +43,18 @@ struct Lists {
     }
 };
 
+/// Which particles enter one sum: the type table resolved to a bit mask once per loop.
+struct Members {
+    std::span<const std::int32_t> types;
+    std::uint32_t mask;
+
+    Members(const Stencil& s, Sum set) : types(s.types()), mask(sumMask(set)) {}
+    bool operator()(Label i) const {
+        // No type array: every particle is fluid (code 0).
+        return types.empty() ? (mask & 1u) != 0 : inMask(mask, types[at(i)]);
+    }
+};
+
 Sum viscousSum(WallSlip slip) {
     return slip == WallSlip::NoSlip ? Sum::ViscousNoSlip : Sum::ViscousFreeSlip;
 }
@@ -54,12 +66,13 @@ template <GradientForm Form, class PairFactor>
 Label gradientLoop(const Stencil& s, const OperatorCoefficients& c, std::span<const double> phi,
                    const PairFactor& factor, double sign, std::span<Vector> out) {
     const Lists l(s);
+    const Members in(s, Sum::Pressure);
     const Label n = s.size();
     Label fallbacks = 0;
     // Integer counts add associatively: the reduction is thread-count independent.
 #pragma omp parallel for schedule(static) reduction(+ : fallbacks)
     for (Label i = 0; i < n; ++i) {
-        if (!s.enters(Sum::Pressure, i)) {
+        if (!in(i)) {
             out[at(i)] = Vector::Zero();
             continue;
         }
@@ -69,7 +82,7 @@ Label gradientLoop(const Stencil& s, const OperatorCoefficients& c, std::span<co
             // p^_i = min(p_i, min_j p_j) over the neighbours of the same sum (dummy excluded).
             for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
                 const Label j = l.indices[k];
-                if (s.enters(Sum::Pressure, j))
+                if (in(j))
                     ref = std::min(ref, phi[at(j)]);
             }
         }
@@ -77,7 +90,7 @@ Label gradientLoop(const Stencil& s, const OperatorCoefficients& c, std::span<co
         CorrectionMatrix b = CorrectionMatrix::Zero();
         for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
             const Label j = l.indices[k];
-            if (!s.enters(Sum::Pressure, j))
+            if (!in(j))
                 continue;
             const PairGeometry g = l.geometry(k, c);
             const double f = factor(i, j);
@@ -161,12 +174,13 @@ void numberDensity(const Stencil& s, std::span<double> n) {
     const Label np = s.size();
     checkSize(n, np, "the number-density array");
     const Lists l(s);
+    const Members in(s, Sum::NumberDensity);
 #pragma omp parallel for schedule(static)
     for (Label i = 0; i < np; ++i) {
         double sum = 0.0;
-        if (s.enters(Sum::NumberDensity, i))
+        if (in(i))
             for (std::size_t k = l.begin(i); k < l.end(i); ++k)
-                if (s.enters(Sum::NumberDensity, l.indices[k]))
+                if (in(l.indices[k]))
                     sum += l.weights[k];
         n[at(i)] = sum;
     }
@@ -203,14 +217,15 @@ void divergence(const Stencil& s, const OperatorCoefficients& c, std::span<const
     checkSize(u, n, "the velocity array");
     checkSize(div, n, "the divergence array");
     const Lists l(s);
+    const Members in(s, Sum::Pressure);
 #pragma omp parallel for schedule(static)
     for (Label i = 0; i < n; ++i) {
         double sum = 0.0;
-        if (s.enters(Sum::Pressure, i)) {
+        if (in(i)) {
             const Vector& uI = u[at(i)];
             for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
                 const Label j = l.indices[k];
-                if (s.enters(Sum::Pressure, j))
+                if (in(j))
                     sum += pair::divergence(l.geometry(k, c), uI, u[at(j)]);
             }
         }
@@ -224,14 +239,15 @@ void laplacian(const Stencil& s, const OperatorCoefficients& c, Sum set,
     checkSize(phi, n, "the field");
     checkSize(lap, n, "the Laplacian array");
     const Lists l(s);
+    const Members in(s, set);
 #pragma omp parallel for schedule(static)
     for (Label i = 0; i < n; ++i) {
         double sum = 0.0;
-        if (s.enters(set, i)) {
+        if (in(i)) {
             const double phiI = phi[at(i)];
             for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
                 const Label j = l.indices[k];
-                if (s.enters(set, j))
+                if (in(j))
                     sum += pair::laplacian(l.geometry(k, c), phiI, phi[at(j)]);
             }
         }
@@ -245,14 +261,14 @@ void ppeCoefficients(const Stencil& s, const OperatorCoefficients& c, std::span<
     checkSize(rho, n, "the density array");
     checkSize(a, s.neighbours().totalPairs(), "the PPE coefficient array");
     const Lists l(s);
+    const Members in(s, Sum::Pressure);
 #pragma omp parallel for schedule(static)
     for (Label i = 0; i < n; ++i) {
-        const bool in = s.enters(Sum::Pressure, i);
+        const bool inI = in(i);
         for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
             const Label j = l.indices[k];
-            a[k] = in && s.enters(Sum::Pressure, j)
-                       ? pair::ppeCoefficient(c, l.geometry(k, c), rho[at(i)], rho[at(j)])
-                       : 0.0;
+            a[k] = inI && in(j) ? pair::ppeCoefficient(c, l.geometry(k, c), rho[at(i)], rho[at(j)])
+                                : 0.0;
         }
     }
 }
@@ -264,13 +280,14 @@ void ppeOperator(const Stencil& s, const OperatorCoefficients& c, std::span<cons
     checkSize(p, n, "the pressure array");
     checkSize(out, n, "the PPE operator array");
     const Lists l(s);
+    const Members in(s, Sum::Pressure);
 #pragma omp parallel for schedule(static)
     for (Label i = 0; i < n; ++i) {
         double sum = 0.0;
-        if (s.enters(Sum::Pressure, i)) {
+        if (in(i)) {
             for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
                 const Label j = l.indices[k];
-                if (s.enters(Sum::Pressure, j))
+                if (in(j))
                     sum += pair::ppeCoefficient(c, l.geometry(k, c), rho[at(i)], rho[at(j)]) *
                            (p[at(j)] - p[at(i)]);
             }
@@ -286,12 +303,13 @@ void viscousCoefficients(const Stencil& s, const OperatorCoefficients& c, WallSl
     checkSize(cij, s.neighbours().totalPairs(), "the viscous coefficient array");
     const Sum set = viscousSum(slip);
     const Lists l(s);
+    const Members in(s, set);
 #pragma omp parallel for schedule(static)
     for (Label i = 0; i < n; ++i) {
-        const bool in = s.enters(set, i);
+        const bool inI = in(i);
         for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
             const Label j = l.indices[k];
-            cij[k] = in && s.enters(set, j)
+            cij[k] = inI && in(j)
                          ? pair::viscousCoefficient(c, l.geometry(k, c), mu[at(i)], mu[at(j)])
                          : 0.0;
         }
@@ -306,14 +324,15 @@ void viscousTerm(const Stencil& s, const OperatorCoefficients& c, WallSlip slip,
     checkSize(out, n, "the viscous-term array");
     const Sum set = viscousSum(slip);
     const Lists l(s);
+    const Members in(s, set);
 #pragma omp parallel for schedule(static)
     for (Label i = 0; i < n; ++i) {
         Vector sum = Vector::Zero();
-        if (s.enters(set, i)) {
+        if (in(i)) {
             const Vector& uI = u[at(i)];
             for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
                 const Label j = l.indices[k];
-                if (s.enters(set, j))
+                if (in(j))
                     sum += pair::viscousCoefficient(c, l.geometry(k, c), mu[at(i)], mu[at(j)]) *
                            (u[at(j)] - uI);
             }
@@ -328,14 +347,15 @@ void numberDensityRate(const Stencil& s, const Kernel& kernel, const OperatorCoe
     checkSize(u, n, "the velocity array");
     checkSize(rate, n, "the number-density-rate array");
     const Lists l(s);
+    const Members in(s, Sum::NumberDensity);
 #pragma omp parallel for schedule(static)
     for (Label i = 0; i < n; ++i) {
         double sum = 0.0;
-        if (s.enters(Sum::NumberDensity, i)) {
+        if (in(i)) {
             const Vector& uI = u[at(i)];
             for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
                 const Label j = l.indices[k];
-                if (s.enters(Sum::NumberDensity, j))
+                if (in(j))
                     sum += pair::numberDensityRate(l.geometry(k, c),
                                                    kernel.derivative(l.distances[k]), uI, u[at(j)]);
             }

@@ -9,6 +9,7 @@ OperatorCoefficients operatorCoefficients(const Kernel& kernel, LaplacianNormali
     const LatticeConstants& lattice = kernel.lattice();
     OperatorCoefficients c;
     c.radius = cv.radius;
+    c.invRadius = 1.0 / cv.radius;
     c.coincident = 1.0e-12 * cv.spacing;
     c.n0 = lattice.n0;
     // Literally S R / (V n0) (= d / n0 up to rounding), as METHOD §11.1 asks for any d.

@@ -45,6 +45,7 @@ using CorrectionMatrix = Eigen::Matrix<double, dim, dim>;
 /// Prefactors of the operators for one kernel and Laplacian normalisation.
 struct OperatorCoefficients {
     double radius = 0.0;        ///< R: rbar = max(r, R), m
+    double invRadius = 0.0;     ///< 1 / R, 1/m
     double coincident = 0.0;    ///< pairs closer than this have no direction (1e-12 dl), m
     double n0 = 0.0;            ///< lattice number density, 1
     double gradient = 0.0;      ///< S R / (V n0) = d / n0 (gradient, divergence), 1
@@ -72,11 +73,14 @@ inline PairGeometry pairGeometry(const Vector& rij, double r, double w,
                                  const OperatorCoefficients& c) {
     PairGeometry g;
     g.r = r;
-    g.rbar = r > c.radius ? r : c.radius;
     g.w = w;
-    g.wOverR = w / g.rbar;
-    if (r > c.coincident)
-        g.e = rij / r;
+    // One division per pair: 1/rbar is 1/r except inside the guard, where it is the constant
+    // 1/R (these loops are bound by memory and divisions).
+    const double invR = r > c.coincident ? 1.0 / r : 0.0;
+    const bool guarded = r <= c.radius;
+    g.rbar = guarded ? c.radius : r;
+    g.wOverR = w * (guarded ? c.invRadius : invR);
+    g.e = invR * rij;
     return g;
 }
 

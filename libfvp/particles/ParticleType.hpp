@@ -79,22 +79,29 @@ constexpr const ParticleTypeTraits& traits(ParticleType t) {
     return particleTypeTable[static_cast<std::size_t>(t)];
 }
 
+/// Bit c set when type code c enters the sum `s` (built from the table, for the loops).
+constexpr std::uint32_t sumMask(Sum s) {
+    std::uint32_t mask = 0;
+    for (std::size_t c = 0; c < particleTypeTable.size(); ++c) {
+        const ParticleTypeTraits& t = particleTypeTable[c];
+        const bool in = s == Sum::NumberDensity   ? t.numberDensity
+                        : s == Sum::Pressure      ? t.pressure
+                        : s == Sum::ViscousNoSlip ? t.viscousNoSlip
+                                                  : t.viscousFreeSlip;
+        mask |= in ? (1u << c) : 0u;
+    }
+    return mask;
+}
+
+/// True when type code `code` is in `mask` (unknown codes are in no mask).
+constexpr bool inMask(std::uint32_t mask, std::int32_t code) {
+    return static_cast<std::uint32_t>(code) < static_cast<std::uint32_t>(numParticleTypes) &&
+           ((mask >> static_cast<std::uint32_t>(code)) & 1u) != 0;
+}
+
 /// True when a particle of type code `code` enters the sum `s` (unknown codes enter none).
 constexpr bool enters(Sum s, std::int32_t code) {
-    if (code < 0 || code >= numParticleTypes)
-        return false;
-    const ParticleTypeTraits& t = particleTypeTable[static_cast<std::size_t>(code)];
-    switch (s) {
-    case Sum::NumberDensity:
-        return t.numberDensity;
-    case Sum::Pressure:
-        return t.pressure;
-    case Sum::ViscousNoSlip:
-        return t.viscousNoSlip;
-    case Sum::ViscousFreeSlip:
-        return t.viscousFreeSlip;
-    }
-    return false;
+    return inMask(sumMask(s), code);
 }
 
 constexpr bool enters(Sum s, ParticleType t) {

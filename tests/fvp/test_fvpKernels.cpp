@@ -230,7 +230,8 @@ TEST_P(FvpKernelProperties, SchemaDeclaresReOverDlWithUnitDefaultAndRange) {
     const auto& entry = KernelFactory::instance().entry(std::get<0>(GetParam()));
     const ParameterSpec* spec = entry.schema->find("reOverDl");
     ASSERT_NE(spec, nullptr);
-    EXPECT_EQ(spec->unitText(), "1");
+    EXPECT_EQ(spec->unitText(), ""); // dimensionless, shown as "-"
+    EXPECT_EQ(spec->defaultText(), "default 3.1");
     EXPECT_FALSE(spec->docText().empty());
     EXPECT_FALSE(entry.description.empty());
     EXPECT_EQ(entry.origin, "libfvp");
