@@ -3,6 +3,7 @@
 
 #include "libcore/driver/SolverModule.hpp"
 #include "libcore/functionObjects/FieldMinMax.hpp"
+#include "libcore/preprocessing/Scene.hpp"
 #include "libcore/selection/Registry.hpp"
 #ifdef OPENFVP_WITH_VTK
 #include "libcore/vtk/VtkWrite.hpp"
@@ -26,6 +27,7 @@ void registerCoreModels() {
     // The solver family exists even before any solver library registers into it, so that
     // `fvpInfo solver` and an unknown `solver:` give the list of names.
     (void)SolverModule::Factory::instance();
+    (void)SceneGenerator::Factory::instance();
 }
 
 } // namespace fvp

@@ -119,11 +119,27 @@ RunResult runCase(const DriverOptions& options, std::ostream& log) {
 
     // Plugins first: they may provide the solver and function objects named below.
     loadPlugins(controlDict.optional("libs"), runCase.dir());
+    // A solver module's schema documents its property files (fvpInfo solver <name>); its
+    // parameters are read from constant/ and system/, never from a block in controlDict, where
+    // they would be validated and then ignored.
+    if (const Dictionary solverDict = controlDict.optional("solver");
+        solverDict.isMap() && solverDict.has("type")) {
+        const std::string type = solverDict.get<std::string>("type");
+        if (solverDict.has(type))
+            throw solverDict.errorAt(
+                type,
+                fmt::format("the parameters of solver '{}' do not go in system/controlDict.yaml",
+                            type),
+                fmt::format("move them to the solver's property files (fvpInfo solver {} lists "
+                            "them) and write just 'solver: {}'",
+                            type, type));
+    }
     const ParameterValues control = Time::schema().read(controlDict);
     Time time(control);
     Timers timers;
 
     const ModelChoice& solverChoice = control.model("solver");
+
     if (!options.requiredSolver.empty() && solverChoice.type != options.requiredSolver)
         throw control.error("solver",
                             fmt::format("{} runs '{}' cases, but this case's solver is '{}'",

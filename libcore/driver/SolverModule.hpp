@@ -31,6 +31,9 @@ public:
         return "solver modules: the physics advanced by the generic time loop";
     }
     using Factory = fvp::Factory<SolverModule, RunContext&>;
+    // A module's registered schema() documents the parameters of its property files
+    // (constant/*.yaml), for fvpInfo and the reference; the driver refuses a coefficient block
+    // under `solver:` in controlDict.
 
     explicit SolverModule(RunContext& context) : context_(context) {}
     virtual ~SolverModule() = default;

@@ -13,12 +13,12 @@
 
 namespace fvp {
 
-/// A rigid disc to be created (diameter and density; mass and inertia follow the DEM
-/// convention of libdem).
+/// A rigid disc to be created. Its material indexes the materials of the solver's properties
+/// (constant/demProperties.yaml, bodies.density); mass and inertia follow libdem's convention.
 struct BodySpec {
     Vector position = Vector::Zero();
     double diameter = 0.0; ///< m
-    double density = 0.0;  ///< kg/m^3
+    std::int32_t material = 0;
     double angle = 0.0;    ///< rad
     Vector velocity = Vector::Zero();
     double angularVelocity = 0.0;

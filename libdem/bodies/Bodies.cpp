@@ -40,9 +40,10 @@ ParameterSchema BodyMassModel::schema() {
     ParameterSchema s("bodies: material and mass convention");
     s.realList("density")
         .unit("kg/m^3")
-        .required()
+        .defaultValue(ParamValue(std::vector<double>{2700.0}))
         .positive()
-        .doc("density of each material; the body field 'material' indexes this list");
+        .doc("density of each material (default: aluminium [Z09]); the body field 'material' "
+             "indexes this list");
     s.word("massModel")
         .options({"disc", "particles"})
         .defaultValue("disc")

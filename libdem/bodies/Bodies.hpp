@@ -84,7 +84,8 @@ struct BodyFields {
 ///
 /// Usage:
 ///     bodies:
-///       density: [2700]        # kg/m^3, one entry per material (body field 'material')
+///       density: [2700]        # kg/m^3, one entry per material (body field 'material');
+//                              # default [2700], the paper's aluminium
 ///       massModel: disc        # disc | particles
 ///       inertiaModel: disc     # disc | particles
 ///       particleSpacing: 1e-3  # m, dl of the 'particles' conventions

@@ -8,6 +8,7 @@
 //   overlap   delta = R_i + R_j - |r_j - r_i|   (wall: R_i - distance to the segment), > 0
 //   v_n = (u_i - u_j).n                             > 0 while approaching (Delta xi / Delta t)
 //   v_t = (u_i - u_j).t + R_i omega_i + R_j omega_j (Delta eta / Delta t; wall: R_j omega_j = 0)
+//   Delta xi = v_n Delta t f, Delta eta = v_t Delta t f with f = touchFraction (below)
 // A law returns the scalar forces F_xi (normal) and F_eta (tangential); the solver applies
 //   on i: F = -F_xi n - F_eta t,  T_i = -R_i F_eta;   on j: +F_xi n + F_eta t,  T_j = -R_j F_eta.
 #pragma once
@@ -33,6 +34,13 @@ struct ContactGeometry {
     double normalVelocity = 0.0;     ///< v_n, m/s (> 0 approaching)
     double tangentialVelocity = 0.0; ///< v_t, m/s
     double timeStep = 0.0;           ///< Delta t_DEM of this step, s
+    /// Fraction of this step the bodies were in contact: min(1, delta/(v_n Delta t)) in the
+    /// first step of a new contact, else 1. [ours] Increments and dashpots of a new contact act
+    /// only for the part of the step after touching, so e_n = k_n delta at first touch; without
+    /// it the first increment k_n v_n Delta t also counts the approach before touching, a
+    /// random preload that shortens the contact and raises e by several % for zeta >= 0.3 at
+    /// alpha_tm = 300 (tests/dem/test_demRestitution.cpp).
+    double touchFraction = 1.0;
 };
 
 /// Result of a contact law: scalar forces in the contact frame.

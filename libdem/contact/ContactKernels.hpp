@@ -14,10 +14,10 @@
 
 namespace fvp::dem::kernel {
 
-/// Incremental normal spring [Z09 eq. 22]: e_n += k_n Delta xi with Delta xi = v_n Delta t.
-/// Returns the new e_n (N/m).
+/// Incremental normal spring [Z09 eq. 22]: e_n += k_n Delta xi with Delta xi = v_n Delta t f
+/// (f = touchFraction). Returns the new e_n (N/m).
 inline double incrementalSpring(double kn, const ContactGeometry& g, double en) {
-    return en + kn * g.normalVelocity * g.timeStep;
+    return en + kn * g.normalVelocity * g.timeStep * g.touchFraction;
 }
 
 /// Linear spring on the overlap: F = k_n delta (METHOD §10.4 option `overlap`).
@@ -67,20 +67,20 @@ inline double dashpot(double zeta, double effectiveMass, double k) {
 }
 
 /// Incremental tangential spring with Coulomb slider [Z09 eqs. 23, 25; METHOD §10.4]:
-///     e_s += k_s Delta eta;  d_s = c_s Delta eta / Delta t
+///     e_s += k_s Delta eta (Delta eta = v_t Delta t f);  d_s = c_s Delta eta / Delta t
 ///     |e_s| > mu e_n:  e_s = mu e_n sign(e_s), F_eta = e_s   (no dashpot while sliding, and
 ///                      the history itself is capped: Cundall & Strack 1979)
 ///     else:            F_eta = e_s + d_s
 /// `normalElastic` is e_n (the elastic part of the normal force, > 0).
 inline TangentialResult incrementalCoulomb(double ks, double cs, double mu, double normalElastic,
                                            const ContactGeometry& g, double es) {
-    es += ks * g.tangentialVelocity * g.timeStep;
+    es += ks * g.tangentialVelocity * g.timeStep * g.touchFraction;
     const double cap = mu * normalElastic;
     if (std::abs(es) > cap) {
         es = std::copysign(cap, es);
         return TangentialResult{es, es, true};
     }
-    return TangentialResult{es + cs * g.tangentialVelocity, es, false};
+    return TangentialResult{es + cs * g.touchFraction * g.tangentialVelocity, es, false};
 }
 
 } // namespace fvp::dem::kernel

@@ -17,7 +17,7 @@ void declareLinearStiffness(ParameterSchema& s) {
         .doc("alpha_tm: DEM steps per natural period, k_n = m (2 pi/(alpha_tm dt))^2 (eq. 32)");
 }
 
-double linearStiffness(const ModelChoice& choice, const ContactSetup& setup) {
+double stiffnessFromBlock(const ModelChoice& choice, const ContactSetup& setup) {
     const ParameterValues& p = *choice.coeffs;
     if (p.isSet("stiffness")) {
         if (p.isSet("stepsPerPeriod"))
@@ -38,7 +38,7 @@ ParameterSchema IncrementalSpring::schema() {
 }
 
 IncrementalSpring::IncrementalSpring(const ModelChoice& choice, const ContactSetup& setup)
-    : kn_(linearStiffness(choice, setup)) {}
+    : kn_(stiffnessFromBlock(choice, setup)) {}
 
 NormalResponse IncrementalSpring::respond(const ContactGeometry& g, double& en) const {
     en = kernel::incrementalSpring(kn_, g, en);

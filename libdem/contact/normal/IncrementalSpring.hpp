@@ -26,7 +26,7 @@
 namespace fvp::dem::normal {
 
 /// k_n from a linear spring's block: `stiffness`, or derived from `stepsPerPeriod`.
-double linearStiffness(const ModelChoice& choice, const ContactSetup& setup);
+double stiffnessFromBlock(const ModelChoice& choice, const ContactSetup& setup);
 /// The schema entries shared by the linear springs.
 void declareLinearStiffness(ParameterSchema& s);
 

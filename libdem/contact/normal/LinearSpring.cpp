@@ -14,7 +14,7 @@ ParameterSchema LinearSpring::schema() {
 }
 
 LinearSpring::LinearSpring(const ModelChoice& choice, const ContactSetup& setup)
-    : kn_(linearStiffness(choice, setup)) {}
+    : kn_(stiffnessFromBlock(choice, setup)) {}
 
 NormalResponse LinearSpring::respond(const ContactGeometry& g, double&) const {
     return NormalResponse{kernel::linearSpring(kn_, g), kn_};

@@ -1,0 +1,1 @@
+openfvp_add_application(demFlow SOURCES demFlow.cpp LIBS openfvp_appcommon)

@@ -1,0 +1,1 @@
+openfvp_add_application(particleGen SOURCES particleGen.cpp LIBS openfvp_appcommon)

@@ -1,0 +1,165 @@
+// particleGen: builds the initial state of a case from system/particleGenDict.yaml — bodies
+// (cylinder stacks, packings) and particles (fluid blocks, tanks, plates) from the registered
+// generators (fvpInfo particleGenerator) — checks the geometry (no overlapping bodies, nothing
+// outside the domain) and writes <startTime>/state.fvp. Nothing is written when a check fails.
+//
+// YAML (system/particleGenDict.yaml):
+//     startTime: -1                        # s, time of the initial state (its directory name)
+//     domain: { min: [0, 0], max: [0.26, 0.26] }
+//     generators:                          # run in this order
+//       stack: { type: cylinderLayers, cylinderLayers: { layers: 6 } }
+//     perturbation: { amplitude: 0, seed: 0 }   # random displacement of every body (ensembles)
+//
+//   particleGen [--case DIR] [--seed N] [--amplitude A] [--overwrite]
+#include "AppMain.hpp"
+
+#include "libcore/driver/Case.hpp"
+#include "libcore/io/StateFile.hpp"
+#include "libcore/io/TimeDirectories.hpp"
+#include "libcore/preprocessing/Scene.hpp"
+#include "libdem/preprocessing/InitialBodies.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fvp::ParameterSchema schema() {
+    fvp::ParameterSchema s("system/particleGenDict.yaml");
+    s.real("startTime").unit("s").defaultValue(0.0).doc("time of the initial state");
+    auto domain = std::make_shared<fvp::ParameterSchema>("domain");
+    domain->vector("min").unit("m").required().doc("lower corner; everything must lie inside");
+    domain->vector("max").unit("m").required().doc("upper corner");
+    s.dict("domain", domain).doc("box that contains the whole scene");
+    s.modelMap("generators", "particleGenerator").doc("geometry, built in the order given");
+    auto perturb = std::make_shared<fvp::ParameterSchema>("perturbation");
+    perturb->real("amplitude").unit("m").defaultValue(0.0).nonNegative()
+        .doc("largest random displacement of each body (ensemble members)");
+    perturb->integer("seed").defaultValue(0).nonNegative().doc("seed of the displacements");
+    s.dict("perturbation", perturb).doc("random displacement of every body");
+    return s;
+}
+
+/// Displace every body by a random vector of length <= amplitude (uniform in the disc),
+/// reproducibly from the seed.
+void perturb(fvp::Scene& scene, double amplitude, long seed) {
+    if (amplitude <= 0)
+        return;
+    std::mt19937_64 rng(static_cast<std::uint64_t>(seed) * 0x9E3779B97F4A7C15ull + 1);
+    auto uniform = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+    for (auto& b : scene.bodies) {
+        const double r = amplitude * std::sqrt(uniform());
+        const double a = 2 * M_PI * uniform();
+        b.position += fvp::Vector(r * std::cos(a), r * std::sin(a));
+    }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"Build the initial state of a case from system/particleGenDict.yaml",
+                 "particleGen"};
+    std::string caseDir = ".";
+    long seed = -1;
+    double amplitude = -1;
+    bool overwrite = false;
+    app.add_option("-c,--case", caseDir, "case directory")->capture_default_str();
+    app.add_option("--seed", seed, "perturbation seed (overrides perturbation.seed)");
+    app.add_option("--amplitude", amplitude,
+                   "perturbation amplitude in m (overrides perturbation.amplitude)");
+    app.add_flag("--overwrite", overwrite, "replace a case that already has results");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e) == 0 ? 0 : 2;
+    }
+
+    return fvp::guardedMain("particleGen", [&] {
+        if (!fs::is_directory(caseDir))
+            throw fvp::InputError(fmt::format("case directory '{}' does not exist", caseDir),
+                                  fvp::InputLocation{"command line", "--case", -1, -1},
+                                  "give an existing case directory with --case");
+        fvp::Case c(caseDir);
+        const fvp::ParameterValues p =
+            schema().read(c.dictionary("system/particleGenDict.yaml", "geometry of the case"));
+        std::cout << "system/particleGenDict.yaml (effective values):\n";
+        p.print(std::cout);
+
+        fvp::Scene scene;
+        scene.time = p.real("startTime");
+        scene.domain = fvp::Box{p.dict("domain").vector("min"), p.dict("domain").vector("max")};
+        for (const auto& choice : p.models("generators")) {
+            const fvp::SceneGenerator::Context ctx{scene};
+            auto g = fvp::SceneGenerator::Factory::instance().create(choice, ctx);
+            const std::size_t before = scene.bodies.size(), beforeP = scene.particles.size();
+            g->generate(scene);
+            std::cout << fmt::format("generator {:<16} {:<16} {:>7} bodies {:>9} particles\n",
+                                     choice.instanceName, choice.type,
+                                     scene.bodies.size() - before,
+                                     scene.particles.size() - beforeP);
+        }
+        const auto& pert = p.dict("perturbation");
+        const double a = amplitude >= 0 ? amplitude : pert.real("amplitude");
+        const long s = seed >= 0 ? seed : pert.integer("seed");
+        perturb(scene, a, s);
+        if (a > 0)
+            std::cout << fmt::format("perturbation: every body moved by at most {} m (seed {})\n",
+                                     a, s);
+
+        // Geometry checks before anything is written.
+        const auto& gens = p.models("generators");
+        for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+            const auto& b = scene.bodies[i];
+            if (!scene.domain.contains(b.position, -0.5 * b.diameter * (1 - 1e-9)))
+                throw p.dict("domain").error(
+                    "min", fmt::format("body {} of generator '{}' at ({:.6g}, {:.6g}) m with "
+                                       "diameter {:.6g} m is not inside the domain",
+                                       i, b.source, b.position.x(), b.position.y(), b.diameter),
+                    "move the generator's geometry inside the domain or enlarge the domain");
+        }
+        if (auto [i, j] = fvp::firstBodyOverlap(scene.bodies); i >= 0) {
+            const auto& a = scene.bodies[static_cast<std::size_t>(i)];
+            const auto& b = scene.bodies[static_cast<std::size_t>(j)];
+            const double overlap = 0.5 * (a.diameter + b.diameter) - (a.position - b.position).norm();
+            throw fvp::InputError(
+                fmt::format("bodies {} ('{}') and {} ('{}') overlap by {:.3g} m", i, a.source, j,
+                            b.source, overlap),
+                gens.empty() ? fvp::InputLocation{"system/particleGenDict.yaml", "generators", -1, -1}
+                             : gens.front().dict.location(),
+                "separate the generators' geometry, add clearance, or reduce the perturbation");
+        }
+        if (scene.bodies.empty() && scene.particles.empty())
+            throw fvp::InputError("the scene is empty: the generators made no bodies and no "
+                                  "particles",
+                                  fvp::InputLocation{"system/particleGenDict.yaml", "generators",
+                                                     -1, -1},
+                                  "add a generator (fvpInfo particleGenerator lists them)");
+
+        // Refuse to overwrite results silently: a stale later time would be restarted from.
+        const std::string name = fvp::timeName(scene.time);
+        for (const auto& t : fvp::listTimeDirectories(c.dir()))
+            if (t.value > scene.time && !overwrite)
+                throw fvp::InputError(
+                    fmt::format("the case already has results (time directory {})", t.name),
+                    fvp::InputLocation{c.dir().string(), {}, -1, -1},
+                    "clean the case first (./Allclean) or pass --overwrite to keep them");
+
+        fvp::writeTimeDirectoryAtomically(c.dir(), name, [&](const fs::path& dir) {
+            fvp::StateWriter w;
+            w.put("time.value", scene.time);
+            w.put("time.index", std::int64_t{0});
+            if (!scene.bodies.empty())
+                fvp::dem::writeInitialBodies(scene.bodies, w);
+            w.write(dir / "state.fvp");
+        });
+        std::cout << fmt::format("\nwrote {}/state.fvp: {} bodies, {} particles at t = {} s\n",
+                                 name, scene.bodies.size(), scene.particles.size(), scene.time);
+        return 0;
+    });
+}

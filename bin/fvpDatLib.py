@@ -1,0 +1,39 @@
+"""Read OpenFVP postProcessing .dat files: '# title', '# Time [s]  col [unit] ...', then rows."""
+import re
+
+import numpy as np
+
+
+def read_dat(path):
+    """Return (names, units, data) with data[:, 0] the time."""
+    header = None
+    rows = []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#"):
+                text = line[1:].strip()
+                if text.startswith("Time"):
+                    header = text
+                continue
+            if line.strip():
+                rows.append([float(x) for x in line.split()])
+    if header is None:
+        raise SystemExit(f"{path}: no '# Time [s] ...' header line: not an OpenFVP .dat file")
+    # Columns are separated by two or more spaces; a column is 'name [unit]' or 'name'.
+    cols = [c for c in re.split(r"\s{2,}", header) if c]
+    names, units = [], []
+    for c in cols:
+        m = re.match(r"^(.*?)\s*\[(.*)\]$", c)
+        names.append(m.group(1) if m else c)
+        units.append(m.group(2) if m else "")
+    data = np.array(rows, dtype=float).reshape(-1, len(names)) if rows else np.zeros((0, len(names)))
+    return names, units, data
+
+
+def write_dat(path, title, names, units, data):
+    with open(path, "w") as f:
+        f.write(f"# {title}\n")
+        cols = [f"{n} [{u}]" if u else n for n, u in zip(names, units)]
+        f.write("# " + "  ".join(f"{c:<22}" for c in cols) + "\n")
+        for row in data:
+            f.write("  " + "  ".join(f"{v:<22.15g}" for v in row) + "\n")
