@@ -473,23 +473,22 @@ void DemSystem::rebuild(double t) {
     const std::size_t n = static_cast<std::size_t>(size());
     Candidates freshPairs, freshWalls;
     if (n > 0) {
-        const double cell = maxDiameter_ + skin_;
-        cells_.build(f_.position, cell);
-        const auto per = cells_.cellsPerAxis();
+        grid_.build(f_.position, maxDiameter_ + skin_,
+                    static_cast<Label>(n) >= parallelThreshold_);
         std::vector<std::int32_t> js;
         for (std::size_t i = 0; i < n; ++i) {
             const Vector& xi = f_.position[i];
-            const auto c = cells_.coordsOfPoint(xi);
+            const auto c = grid_.coords(xi);
             js.clear();
             for (Label dy = -1; dy <= 1; ++dy) {
                 const Label cy = c[1] + dy;
-                if (cy < 0 || cy >= per[1])
+                if (cy < 0 || cy >= grid_.cellsY())
                     continue;
                 for (Label dx = -1; dx <= 1; ++dx) {
                     const Label cx = c[0] + dx;
-                    if (cx < 0 || cx >= per[0])
+                    if (cx < 0 || cx >= grid_.cellsX())
                         continue;
-                    for (Label j : cells_.particlesOf(cells_.cellIndex({cx, cy}))) {
+                    for (Label j : grid_.bodies(cx, cy)) {
                         const auto ju = static_cast<std::size_t>(j);
                         if (ju <= i)
                             continue;

@@ -7,7 +7,7 @@
 //   h = dt/K <= Delta t_DEM (k_n keeps the value derived from the nominal Delta t_DEM, METHOD §6.2
 //   item 4), so the driver's step and write interval can be much larger than the DEM step.
 //   Every sub-step k, at time t_k = t + k h:
-//     1. contact candidates: cell grid on the bodies (libcore CellList, cell = largest D + skin),
+//     1. contact candidates: cell grid on the bodies (BodyGrid.hpp, cell = largest D + skin),
 //        pairs with |r_j - r_i| < R_i + R_j + skin and disc–wall pairs with
 //        distance < R_i + skin; rebuilt only when a body (or wall) has moved far enough that a
 //        new contact could be missed (2 max|dr| >= skin, or max|dr| + max|dr_wall| >= skin);
@@ -35,10 +35,10 @@
 #pragma once
 
 #include "libcore/config/Parameters.hpp"
-#include "libcore/neighbour/CellList.hpp"
 #include "libcore/particles/ParticleSet.hpp"
 #include "libdem/bodies/Bodies.hpp"
 #include "libdem/contact/ContactLaw.hpp"
+#include "libdem/solver/BodyGrid.hpp"
 #include "libdem/walls/Wall.hpp"
 
 #include <cstdint>
@@ -205,7 +205,7 @@ private:
     std::vector<WallState> wallNow_;
 
     // Contact search.
-    CellList cells_;
+    BodyGrid grid_;
     Candidates pairs_, wallPairs_;
     bool needRebuild_ = true;
     std::vector<Vector> positionAtBuild_;

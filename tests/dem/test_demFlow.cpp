@@ -36,7 +36,7 @@ void setEndTime(const TempCase& c, double endTime) {
     c.write("system/controlDict.yaml", s);
 }
 
-void writeCase(const TempCase& c, double endTime) {
+void writeCase(const TempCase& c, double endTime, int parallelThreshold = 256) {
     c.write("system/controlDict.yaml",
             fmt::format("solver: demFlow\n"
                         "startFrom: latestTime\n"
@@ -56,12 +56,15 @@ void writeCase(const TempCase& c, double endTime) {
             "deltaT: 1.0e-5\n"
             "maxSubSteps: 200\n"
             "bodies: {density: [2700]}\n"
-            "search: {parallelThreshold: 0}\n"
-            "walls:\n"
-            "  floor: {type: fixed, start: [0, 0], end: [0.05, 0]}\n"
-            "  left: {type: fixed, start: [0, 0], end: [0, 0.1]}\n"
-            "  right: {type: fixed, start: [0.05, 0], end: [0.05, 0.1]}\n"
-            "  plate: {type: removeAt, start: [0.03, 0], end: [0.03, 0.1], removeAt: {time: 0}}\n");
+            "search: {parallelThreshold: " +
+                std::to_string(parallelThreshold) +
+                "}\n"
+                "walls:\n"
+                "  floor: {type: fixed, start: [0, 0], end: [0.04, 0]}\n"
+                "  left: {type: fixed, start: [0, 0], end: [0, 0.1]}\n"
+                "  right: {type: fixed, start: [0.04, 0], end: [0.04, 0.1]}\n"
+                "  plate: {type: removeAt, start: [0.03, 0], end: [0.03, 0.1], removeAt: "
+                "{time: 0}}\n");
     // 3 + 2 + 3 + 2 discs, hexagonal rows between the left wall and the plate.
     ParticleSet ps;
     auto& x = ps.add<Vector>("position", "m", {}, "", Vector::Zero());
@@ -153,8 +156,8 @@ TEST(DemFlow, RestartIsBitwiseIdenticalToAnUnbrokenRun) {
 
 TEST(DemFlow, OneAndTwoThreadsGiveTheSameBits) {
     TempCase one("demFlowOne"), two("demFlowTwo");
-    writeCase(one, 0.03);
-    writeCase(two, 0.03);
+    writeCase(one, 0.03, 0); // every loop threaded, however small
+    writeCase(two, 0.03, 0);
     ProcessResult r = run(one, "1");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     r = run(two, "2");

@@ -153,6 +153,23 @@ TEST(DemSystem, ResultsDoNotDependOnTheThreadCount) {
 #endif
 }
 
+TEST(DemSystem, SerialAndThreadedCodePathsAgree) {
+    // parallelThreshold 0: CellList binning and OpenMP loops; huge: serial binning and loops.
+    const ParameterValues threaded = demProps("deltaT: 1e-5\n" + boxWalls +
+                                              "search: {parallelThreshold: 0}\n");
+    const ParameterValues serial = demProps("deltaT: 1e-5\n" + boxWalls +
+                                            "search: {parallelThreshold: 1000000}\n");
+    DemSystem a(threaded, makeBodies(looseBox(35, 9)));
+    DemSystem b(serial, makeBodies(looseBox(35, 9)));
+    double ta = 0.0, tb = 0.0;
+    run(a, ta, 40);
+    run(b, tb, 40);
+    EXPECT_GT(a.lastStep().pairContacts, 10);
+    EXPECT_TRUE(sameBits(a.fields().position, b.fields().position));
+    EXPECT_TRUE(sameBits(a.fields().velocity, b.fields().velocity));
+    EXPECT_TRUE(sameBits(a.fields().torque, b.fields().torque));
+}
+
 TEST(DemSystem, ABodyLeavingTheDomainIsANumericalErrorNamingIt) {
     const ParameterValues p = demProps("deltaT: 1e-5\ngravity: [0, 0]\n" + boxWalls +
                                        "domain: {min: [-0.05, -0.05], max: [0.15, 0.3]}\n");

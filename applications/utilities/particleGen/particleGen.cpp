@@ -104,19 +104,11 @@ int main(int argc, char** argv) {
                                      scene.bodies.size() - before,
                                      scene.particles.size() - beforeP);
         }
-        const auto& pert = p.dict("perturbation");
-        const double a = amplitude >= 0 ? amplitude : pert.real("amplitude");
-        const long s = seed >= 0 ? seed : pert.integer("seed");
-        perturb(scene, a, s);
-        if (a > 0)
-            std::cout << fmt::format("perturbation: every body moved by at most {} m (seed {})\n",
-                                     a, s);
-
         // Geometry checks before anything is written.
         const auto& gens = p.models("generators");
         for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
             const auto& b = scene.bodies[i];
-            if (!scene.domain.contains(b.position, -0.5 * b.diameter * (1 - 1e-9)))
+            if (!scene.domain.contains(b.position, -0.5 * b.diameter + 1e-9 * b.diameter))
                 throw p.dict("domain").error(
                     "min", fmt::format("body {} of generator '{}' at ({:.6g}, {:.6g}) m with "
                                        "diameter {:.6g} m is not inside the domain",
@@ -133,6 +125,27 @@ int main(int argc, char** argv) {
                 gens.empty() ? fvp::InputLocation{"system/particleGenDict.yaml", "generators", -1, -1}
                              : gens.front().dict.location(),
                 "separate the generators' geometry, add clearance, or reduce the perturbation");
+        }
+        const auto& pert = p.dict("perturbation");
+        const double a = amplitude >= 0 ? amplitude : pert.real("amplitude");
+        const long s = seed >= 0 ? seed : pert.integer("seed");
+        perturb(scene, a, s);
+        if (a > 0)
+            std::cout << fmt::format("perturbation: every body moved by at most {} m (seed {})\n",
+                                     a, s);
+
+        // The perturbation is deliberate: touching bodies may then overlap by up to twice its
+        // amplitude, and bodies against a wall may cross it by the amplitude (the settling phase
+        // relaxes both). Anything more is an error.
+        if (a > 0) {
+            double dmin = fvp::great;
+            for (const auto& b : scene.bodies)
+                dmin = std::min(dmin, b.diameter);
+            if (auto [i2, j2] = fvp::firstBodyOverlap(scene.bodies, 2.0 * a / dmin + 1e-9); i2 >= 0)
+                throw pert.error("amplitude",
+                                 fmt::format("the perturbation makes bodies {} and {} overlap", i2,
+                                             j2),
+                                 "reduce the perturbation amplitude");
         }
         if (scene.bodies.empty() && scene.particles.empty())
             throw fvp::InputError("the scene is empty: the generators made no bodies and no "
