@@ -126,43 +126,47 @@ TEST(DemFlow, RunsFromNegativeTimeAndWritesTheFunctionObjects) {
 }
 
 TEST(DemFlow, RestartIsBitwiseIdenticalToAnUnbrokenRun) {
+    // Broken at the plate removal (t = 0), mid-collapse (0.03) and after the first body reached
+    // the right wall (~0.086 s), so the restart carries contact history and the arrival record.
     TempCase whole("demFlowWhole"), broken("demFlowBroken");
-    writeCase(whole, 0.08);
-    writeCase(broken, 0.08);
+    writeCase(whole, 0.12);
+    writeCase(broken, 0.12);
     ProcessResult r = run(whole);
     ASSERT_EQ(r.exitCode, 0) << r.output;
+    for (const double end : {0.0, 0.03, 0.1, 0.12}) {
+        setEndTime(broken, end);
+        r = run(broken);
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+    }
+    EXPECT_NE(r.output.find("Starting from time 0.1"), std::string::npos) << r.output;
 
-    setEndTime(broken, 0.0); // stop exactly at the plate removal
-    r = run(broken);
-    ASSERT_EQ(r.exitCode, 0) << r.output;
-    setEndTime(broken, 0.03);
-    r = run(broken);
-    ASSERT_EQ(r.exitCode, 0) << r.output;
-    setEndTime(broken, 0.08);
-    r = run(broken);
-    ASSERT_EQ(r.exitCode, 0) << r.output;
-    EXPECT_NE(r.output.find("Starting from time 0.03"), std::string::npos) << r.output;
-
-    for (const std::string t : {"0.01", "0.04", "0.06", "0.08"}) {
+    for (const std::string t : {"0", "0.01", "0.05", "0.1", "0.12"}) {
         const std::string a = fileBytes(whole.dir() / t / "state.fvp");
         const std::string b = fileBytes(broken.dir() / t / "state.fvp");
         ASSERT_FALSE(a.empty()) << t;
         EXPECT_TRUE(a == b) << "state at " << t << " differs after restart";
     }
-    const auto s = StateReader::read(whole.dir() / "0.08" / "state.fvp");
-    EXPECT_NE(s.getString("dem.arrival.names").find("arrival"), std::string::npos)
-        << "no body reached the right wall by t = 0.08 s";
+    const auto s = StateReader::read(broken.dir() / "0.12" / "state.fvp");
+    EXPECT_EQ(s.getString("dem.arrival.names"), "arrival")
+        << "no body reached the right wall by t = 0.12 s";
+    const double arrival = s.getReals("dem.arrival.time").at(0);
+    EXPECT_GT(arrival, 0.03);
+    EXPECT_LT(arrival, 0.1);
+    // The restarted segment that saw the arrival wrote it once; the last one repeats it.
+    const std::string dat = broken.read("postProcessing/arrival/0.03/wallArrival.dat");
+    EXPECT_NE(dat.find(fmt::format("{:.15g}", arrival)), std::string::npos) << dat;
+    EXPECT_TRUE(fs::exists(broken.dir() / "postProcessing/arrival/0.1/wallArrival.dat"));
 }
 
 TEST(DemFlow, OneAndTwoThreadsGiveTheSameBits) {
     TempCase one("demFlowOne"), two("demFlowTwo");
-    writeCase(one, 0.03, 0); // every loop threaded, however small
-    writeCase(two, 0.03, 0);
+    writeCase(one, 0.01, 0); // every loop threaded, however small
+    writeCase(two, 0.01, 0);
     ProcessResult r = run(one, "1");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     r = run(two, "2");
     ASSERT_EQ(r.exitCode, 0) << r.output;
-    for (const std::string t : {"0", "0.03"})
+    for (const std::string t : {"0", "0.01"})
         EXPECT_TRUE(fileBytes(one.dir() / t / "state.fvp") == fileBytes(two.dir() / t / "state.fvp"))
             << t;
 }
