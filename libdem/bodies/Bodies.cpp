@@ -17,11 +17,10 @@ BodyFields BodyFields::add(ParticleSet& s) {
     const FieldFlags derived{false, true};
     return BodyFields{
         s.add<Vector>(bodyField::position, "m", state, "disc centre", Vector::Zero()),
-        s.add<Vector>(bodyField::velocity, "m/s", state, "velocity of the centre",
-                      Vector::Zero()),
+        s.add<Vector>(bodyField::velocity, "m/s", state, "velocity of the centre", Vector::Zero()),
         s.add<double>(bodyField::angle, "rad", state, "rotation angle, anticlockwise", 0.0),
-        s.add<double>(bodyField::angularVelocity, "rad/s", state,
-                      "angular velocity, anticlockwise", 0.0),
+        s.add<double>(bodyField::angularVelocity, "rad/s", state, "angular velocity, anticlockwise",
+                      0.0),
         s.add<double>(bodyField::diameter, "m", state, "disc diameter", 0.0),
         s.add<std::int64_t>(bodyField::bodyId, "-", state, "body label", 0),
         s.add<std::int32_t>(bodyField::material, "-", state, "index into bodies.density", 0),
@@ -110,9 +109,8 @@ double BodyMassModel::inertia(double d, double rho) const {
 std::string BodyMassModel::describe() const {
     return fmt::format("mass {}, inertia {}{}", particleMass_ ? "rho N dl^2" : "rho pi D^2/4",
                        particleInertia_ ? "rho dl^2 sum|q|^2" : "m D^2/8",
-                       (particleMass_ || particleInertia_)
-                           ? fmt::format(" (dl = {:g} m)", spacing_)
-                           : std::string());
+                       (particleMass_ || particleInertia_) ? fmt::format(" (dl = {:g} m)", spacing_)
+                                                           : std::string());
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -21,7 +21,9 @@ inline double incrementalSpring(double kn, const ContactGeometry& g, double en) 
 }
 
 /// Linear spring on the overlap: F = k_n delta (METHOD §10.4 option `overlap`).
-inline double linearSpring(double kn, const ContactGeometry& g) { return kn * g.overlap; }
+inline double linearSpring(double kn, const ContactGeometry& g) {
+    return kn * g.overlap;
+}
 
 /// Hertz with effective radius, F = (4/3) E* sqrt(R*) delta^{3/2} / depth, and its stiffness
 /// dF/d(delta) = 2 E* sqrt(R* delta) / depth.

@@ -55,8 +55,8 @@ std::optional<ContactLaw::LinearResponse> ContactLaw::linearResponse(double mEff
         return LinearResponse{zeta, 0.0, great, great};
     const double wd = w0 * std::sqrt(1.0 - zeta * zeta);
     const double tc = std::numbers::pi / wd;
-    return LinearResponse{zeta, std::exp(-zeta * std::numbers::pi / std::sqrt(1 - zeta * zeta)),
-                          tc, tc / setup_.timeStep};
+    return LinearResponse{zeta, std::exp(-zeta * std::numbers::pi / std::sqrt(1 - zeta * zeta)), tc,
+                          tc / setup_.timeStep};
 }
 
 void ContactLaw::print(std::ostream& os, const std::string& indent, double mass) const {

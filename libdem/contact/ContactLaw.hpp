@@ -47,8 +47,8 @@ public:
         }
         ContactForce f;
         f.active = true;
-        f.normal = n.elastic + damping_->normalCoefficient(g, n.stiffness) * g.touchFraction *
-                                   g.normalVelocity;
+        f.normal = n.elastic +
+                   damping_->normalCoefficient(g, n.stiffness) * g.touchFraction * g.normalVelocity;
         if (noTension_ && f.normal < 0.0)
             f.normal = 0.0;
         const TangentialResult t = tangential_->respond(

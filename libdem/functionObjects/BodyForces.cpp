@@ -8,8 +8,9 @@ namespace fvp::dem {
 
 ParameterSchema BodyForces::schema() {
     ParameterSchema s("bodyForces");
-    s.realList("bodies").defaultValue(ParamValue(std::vector<double>{})).doc(
-        "bodyIds to report (default: every body)");
+    s.realList("bodies")
+        .defaultValue(ParamValue(std::vector<double>{}))
+        .doc("bodyIds to report (default: every body)");
     return s;
 }
 
@@ -35,26 +36,22 @@ void BodyForces::execute(const RunState& state) {
                     if (f.bodyId[i] == static_cast<std::int64_t>(id))
                         found = i;
                 if (found == f.bodyId.size())
-                    throw Error(fmt::format("bodyForces '{}': there is no body with bodyId {}",
-                                            name(), id),
-                                "system/controlDict.yaml: functions." + name() +
-                                    ".bodyForces.bodies",
-                                fmt::format("bodyIds run from the state file; this case has {} "
-                                            "bodies",
-                                            f.bodyId.size()));
+                    throw Error(
+                        fmt::format("bodyForces '{}': there is no body with bodyId {}", name(), id),
+                        "system/controlDict.yaml: functions." + name() + ".bodyForces.bodies",
+                        fmt::format("bodyIds run from the state file; this case has {} "
+                                    "bodies",
+                                    f.bodyId.size()));
                 index_.push_back(found);
             }
         }
-        file_ = std::make_unique<DatFile>(outputDir(state) / "bodyForces.dat",
-                                          "contact force and torque per body (long table)",
-                                          std::vector<DatColumn>{{"bodyId", ""},
-                                                                 {"Fx", "N/m"},
-                                                                 {"Fy", "N/m"},
-                                                                 {"torque", "N"}});
+        file_ = std::make_unique<DatFile>(
+            outputDir(state) / "bodyForces.dat", "contact force and torque per body (long table)",
+            std::vector<DatColumn>{{"bodyId", ""}, {"Fx", "N/m"}, {"Fy", "N/m"}, {"torque", "N"}});
     }
     for (std::size_t i : index_)
-        file_->write(state.time, {static_cast<double>(f.bodyId[i]), f.force[i].x(),
-                                  f.force[i].y(), f.torque[i]});
+        file_->write(state.time, {static_cast<double>(f.bodyId[i]), f.force[i].x(), f.force[i].y(),
+                                  f.torque[i]});
 }
 
 } // namespace fvp::dem

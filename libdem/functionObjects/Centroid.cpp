@@ -9,8 +9,10 @@ namespace fvp::dem {
 ParameterSchema Centroid::schema() {
     ParameterSchema s("centroid");
     s.real("length").unit("m").required().positive().doc("normalising length L (tank length)");
-    s.vector("origin").unit("m").defaultValue(Vector(0.0, 0.0)).doc(
-        "point the centres are measured from");
+    s.vector("origin")
+        .unit("m")
+        .defaultValue(Vector(0.0, 0.0))
+        .doc("point the centres are measured from");
     return s;
 }
 

@@ -12,17 +12,17 @@ OverlapStats::OverlapStats(const ModelChoice& choice, const FunctionObjectContex
 void OverlapStats::execute(const RunState& state) {
     const DemSystem& dem = demSystemOf(state.module, name());
     if (!file_)
-        file_ = std::make_unique<DatFile>(
-            outputDir(state) / "overlapStats.dat", "contact overlap delta/D",
-            std::vector<DatColumn>{{"maxStep", ""},
-                                   {"max", ""},
-                                   {"mean", ""},
-                                   {"maxPair", ""},
-                                   {"meanPair", ""},
-                                   {"maxWall", ""},
-                                   {"meanWall", ""},
-                                   {"contacts", ""},
-                                   {"maxSinceStart", ""}});
+        file_ = std::make_unique<DatFile>(outputDir(state) / "overlapStats.dat",
+                                          "contact overlap delta/D",
+                                          std::vector<DatColumn>{{"maxStep", ""},
+                                                                 {"max", ""},
+                                                                 {"mean", ""},
+                                                                 {"maxPair", ""},
+                                                                 {"meanPair", ""},
+                                                                 {"maxWall", ""},
+                                                                 {"meanWall", ""},
+                                                                 {"contacts", ""},
+                                                                 {"maxSinceStart", ""}});
     double maxP = 0.0, sumP = 0.0, maxW = 0.0, sumW = 0.0;
     long nP = 0, nW = 0;
     for (const ContactInfo& c : dem.contacts()) {

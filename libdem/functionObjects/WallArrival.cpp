@@ -6,8 +6,11 @@ ParameterSchema WallArrival::schema() {
     ParameterSchema s("wallArrival");
     s.word("wall").doc("name of the wall in constant/demProperties.yaml (or give x)");
     s.real("x").unit("m").doc("watch the vertical line x = X instead of a wall");
-    s.real("tolerance").unit("m").defaultValue(0.0).nonNegative().doc(
-        "arrival when a body surface is this close (0: touching)");
+    s.real("tolerance")
+        .unit("m")
+        .defaultValue(0.0)
+        .nonNegative()
+        .doc("arrival when a body surface is this close (0: touching)");
     s.real("startTime").unit("s").defaultValue(0.0).doc("arrivals before this time are ignored");
     return s;
 }

@@ -11,34 +11,36 @@
 
 namespace fvp::dem {
 
-DemSolver::DemSolver(const ModelChoice& choice, RunContext& context)
+DemSolver::DemSolver(const ModelChoice&, RunContext& context)
     : SolverModule(context),
       props_(DemSystem::schema().read(context.runCase.dictionary(
-          "constant/demProperties.yaml", "DEM bodies' material, contact law and walls"))) {
-    if (choice.dict.isMap() && choice.dict.has(choice.type))
-        throw choice.dict.errorAt(choice.type,
-                                  "the demFlow solver takes no coefficients in "
-                                  "system/controlDict.yaml",
-                                  "move the DEM settings to constant/demProperties.yaml");
-}
+          "constant/demProperties.yaml", "DEM bodies' material, contact law and walls"))) {}
 
 void DemSolver::readState(const StateReader& state) {
     system_ = std::make_unique<DemSystem>(props_, readBodies(state), &context().timers);
     system_->readState(state);
 }
 
-void DemSolver::writeState(StateWriter& state) const { system_->writeState(state); }
+void DemSolver::writeState(StateWriter& state) const {
+    system_->writeState(state);
+}
 
-double DemSolver::maxDeltaT() const { return system_->maxDeltaT(context().time.value()); }
+double DemSolver::maxDeltaT() const {
+    return system_->maxDeltaT(context().time.value());
+}
 
-void DemSolver::solve(double t, double dt) { system_->advance(t, dt, context().time.timeIndex() + 1); }
+void DemSolver::solve(double t, double dt) {
+    system_->advance(t, dt, context().time.timeIndex() + 1);
+}
 
-const ParticleSet& DemSolver::particles() const { return system_ ? system_->bodies() : empty_; }
+const ParticleSet& DemSolver::particles() const {
+    return system_ ? system_->bodies() : empty_;
+}
 
 std::string DemSolver::stepSummary() const {
     const auto& s = system_->lastStep();
-    return fmt::format("DEM {} sub-steps, contacts {} + {} wall, max overlap/D {:.3e}",
-                       s.subSteps, s.pairContacts, s.wallContacts, s.maxRelativeOverlap);
+    return fmt::format("DEM {} sub-steps, contacts {} + {} wall, max overlap/D {:.3e}", s.subSteps,
+                       s.pairContacts, s.wallContacts, s.maxRelativeOverlap);
 }
 
 void DemSolver::printSetup(std::ostream& os) const {
@@ -51,8 +53,8 @@ void DemSolver::printSetup(std::ostream& os) const {
 
 double DemSolver::workPerStep() const {
     // Body DEM steps per driver step at the nominal step: the driver prints body-steps/s.
-    const double k = std::ceil(system_->maxDeltaT(context().time.value()) /
-                               system_->timeStep() - 1e-9);
+    const double k =
+        std::ceil(system_->maxDeltaT(context().time.value()) / system_->timeStep() - 1e-9);
     return static_cast<double>(system_->size()) * std::max(1.0, k);
 }
 

@@ -47,8 +47,8 @@ namespace fvp::dem {
 
 class DemSolver : public SolverModule, public DemProvider {
 public:
-    /// The parameters of constant/demProperties.yaml (the `demFlow:` block of controlDict takes
-    /// none: everything DEM is in demProperties).
+    /// The parameters of constant/demProperties.yaml (documentation for fvpInfo; the driver
+    /// refuses a `demFlow:` block in controlDict).
     static ParameterSchema schema() { return DemSystem::schema(); }
     static std::string description() {
         return "rigid discs and wall segments with the DEM (reads constant/demProperties.yaml)";

@@ -24,7 +24,9 @@ namespace {
 /// accumulated times so that a removal at t = 0 reached as t = -1e-17 happens at once.
 constexpr double eventTolerance = 1e-6;
 
-Vector rotate90(const Vector& n) { return Vector(-n.y(), n.x()); }
+Vector rotate90(const Vector& n) {
+    return Vector(-n.y(), n.x());
+}
 
 /// ContactGeometry::touchFraction: a contact without history is new in this step; it touched
 /// after the part (1 - f) of the step, f = delta / (v_n h) (overlap gained in the step).
@@ -80,8 +82,10 @@ ParameterSchema DemSystem::schema() {
     s.real("deltaT").unit("s").defaultValue(1.0e-6).positive().doc(
         "nominal DEM step Delta t_DEM; the module sub-cycles K = ceil(dt/deltaT) steps per "
         "driver step");
-    s.integer("maxSubSteps").defaultValue(1000).min(1).doc(
-        "largest number of DEM steps per driver step (maxDeltaT = maxSubSteps deltaT)");
+    s.integer("maxSubSteps")
+        .defaultValue(1000)
+        .min(1)
+        .doc("largest number of DEM steps per driver step (maxDeltaT = maxSubSteps deltaT)");
     s.vector("gravity").unit("m/s^2").defaultValue(Vector(0.0, -9.81)).doc("gravity g");
     auto bodies = std::make_shared<ParameterSchema>(BodyMassModel::schema());
     s.dict("bodies", bodies).doc("body material and mass convention");
@@ -177,8 +181,8 @@ DemSystem::DemSystem(const ParameterValues& props, ParticleSet bodies, Timers* t
         w.end = choice.wrapper->vector("end");
         w.motion = WallMotion::Factory::instance().create(choice);
         if (choice.wrapper->isSet("contact"))
-            w.ownLaw = std::make_unique<ContactLaw>(choice.wrapper->dict("contact"), minMass,
-                                                    dtDem_);
+            w.ownLaw =
+                std::make_unique<ContactLaw>(choice.wrapper->dict("contact"), minMass, dtDem_);
         walls_.push_back(std::move(w));
     }
     for (const Wall& w : walls_)
@@ -215,8 +219,8 @@ DemSystem::DemSystem(const ParameterValues& props, ParticleSet bodies, Timers* t
             throw InputError(
                 fmt::format("body {} (bodyId {}) at ({:g}, {:g}) m starts outside the domain "
                             "[{:g}, {:g}] x [{:g}, {:g}] m",
-                            i, f_.bodyId[i], f_.position[i].x(), f_.position[i].y(),
-                            domainMin_.x(), domainMax_.x(), domainMin_.y(), domainMax_.y()),
+                            i, f_.bodyId[i], f_.position[i].x(), f_.position[i].y(), domainMin_.x(),
+                            domainMax_.x(), domainMin_.y(), domainMax_.y()),
                 domain.source().location(),
                 "move the body inside, or widen domain: { min: ..., max: ... }");
 
@@ -241,8 +245,7 @@ void DemSystem::checkBodies(const ParticleSet& bodies) const {
             throw InputError(fmt::format("body {} (bodyId {}) has diameter {} m", i, id[i], d[i]),
                              where, "every body needs a positive finite diameter");
         if (!std::isfinite(x[i].x()) || !std::isfinite(x[i].y()))
-            throw InputError(fmt::format("body {} (bodyId {}) has a non-finite position", i,
-                                         id[i]),
+            throw InputError(fmt::format("body {} (bodyId {}) has a non-finite position", i, id[i]),
                              where, "check the pre-processing that wrote the state");
         if (mat[i] < 0 || static_cast<std::size_t>(mat[i]) >= massModel_.densities().size())
             throw InputError(fmt::format("body {} (bodyId {}) has material {}, but bodies.density "
@@ -250,9 +253,9 @@ void DemSystem::checkBodies(const ParticleSet& bodies) const {
                                          i, id[i], mat[i], massModel_.densities().size()),
                              where, "add its density to bodies.density in demProperties");
         if (auto [it, fresh] = seen.emplace(id[i], i); !fresh)
-            throw InputError(fmt::format("bodies {} and {} have the same bodyId {}", it->second, i,
-                                         id[i]),
-                             where, "give every body a unique bodyId (contact history uses it)");
+            throw InputError(
+                fmt::format("bodies {} and {} have the same bodyId {}", it->second, i, id[i]),
+                where, "give every body a unique bodyId (contact history uses it)");
     }
 }
 
@@ -376,8 +379,8 @@ void DemSystem::readState(const StateReader& state) {
         std::vector<std::tuple<std::int32_t, std::int32_t, ContactHistory>> list;
         for (std::size_t k = 0; k < en.size(); ++k) {
             if (ws[k] < 0 || static_cast<std::size_t>(ws[k]) >= names.size())
-                throw IoError("wall contact history names an unknown wall",
-                              state.file().string(), "restart from another time directory");
+                throw IoError("wall contact history names an unknown wall", state.file().string(),
+                              "restart from another time directory");
             const Label w = wallIndex(names[static_cast<std::size_t>(ws[k])]);
             if (w < 0)
                 continue; // the wall was removed from demProperties: its contacts end
@@ -426,9 +429,9 @@ void DemSystem::advance(double t, double dt, long step) {
         const double ts = t + static_cast<double>(s) * h;
         for (std::size_t w = 0; w < walls_.size(); ++w) {
             const Wall& wall = walls_[w];
-            wallNow_[w] = WallState{wall.startAt(ts), wall.endAt(ts),
-                                    wall.motion->velocity(ts + tol),
-                                    wall.motion->present(ts + tol)};
+            wallNow_[w] =
+                WallState{wall.startAt(ts), wall.endAt(ts), wall.motion->velocity(ts + tol),
+                          wall.motion->present(ts + tol)};
         }
         if (needRebuild_) {
             std::optional<Timers::Scope> scope;
@@ -458,9 +461,8 @@ void DemSystem::advance(double t, double dt, long step) {
         // Rebuild before a new contact could be missed (see the header).
         double wallShift = 0.0;
         for (std::size_t w = 0; w < walls_.size(); ++w)
-            wallShift = std::max(wallShift, (walls_[w].motion->displacement(ts + h) -
-                                             wallShiftAtBuild_[w])
-                                                .norm());
+            wallShift = std::max(
+                wallShift, (walls_[w].motion->displacement(ts + h) - wallShiftAtBuild_[w]).norm());
         needRebuild_ = 2.0 * maxDisplacement_ >= skin_ || maxDisplacement_ + wallShift >= skin_;
     }
     for (const auto& r : pairs_.result)
@@ -473,8 +475,7 @@ void DemSystem::rebuild(double t) {
     const std::size_t n = static_cast<std::size_t>(size());
     Candidates freshPairs, freshWalls;
     if (n > 0) {
-        grid_.build(f_.position, maxDiameter_ + skin_,
-                    static_cast<Label>(n) >= parallelThreshold_);
+        grid_.build(f_.position, maxDiameter_ + skin_, static_cast<Label>(n) >= parallelThreshold_);
         std::vector<std::int32_t> js;
         for (std::size_t i = 0; i < n; ++i) {
             const Vector& xi = f_.position[i];
@@ -551,8 +552,11 @@ double DemSystem::pairForces() {
         const auto j = static_cast<std::size_t>(pairs_.second[cu]);
         ContactHistory& hist = pairs_.history[cu];
         const Vector d = f_.position[j] - f_.position[i];
-        const double dist = d.norm();
-        const double overlap = radius_[i] + radius_[j] - dist;
+        const double reach = radius_[i] + radius_[j];
+        const double dist2 = d.squaredNorm();
+        // Most candidates are within the skin but not touching: no square root for them.
+        const double dist = dist2 < reach * reach ? std::sqrt(dist2) : reach;
+        const double overlap = reach - dist;
         ContactForce r;
         if (overlap > 0.0) {
             ContactGeometry g;
@@ -666,12 +670,11 @@ void DemSystem::integrate(double t, double h, long step) {
         f_.position[i] += h * f_.velocity[i];
         f_.angle[i] += h * f_.angularVelocity[i];
         const Vector& x = f_.position[i];
-        const bool finite = std::isfinite(x.x()) && std::isfinite(x.y()) &&
-                            std::isfinite(f_.velocity[i].x()) &&
-                            std::isfinite(f_.velocity[i].y()) &&
-                            std::isfinite(f_.angularVelocity[i]);
-        const bool inside = (x.array() >= domainMin_.array()).all() &&
-                            (x.array() <= domainMax_.array()).all();
+        const bool finite =
+            std::isfinite(x.x()) && std::isfinite(x.y()) && std::isfinite(f_.velocity[i].x()) &&
+            std::isfinite(f_.velocity[i].y()) && std::isfinite(f_.angularVelocity[i]);
+        const bool inside =
+            (x.array() >= domainMin_.array()).all() && (x.array() <= domainMax_.array()).all();
         if (!finite || !inside)
             bad_[i] = 1;
         return (x - positionAtBuild_[i]).squaredNorm();
@@ -681,16 +684,14 @@ void DemSystem::integrate(double t, double h, long step) {
         const auto firstBad = static_cast<Label>(badIt - bad_.begin());
         const auto i = static_cast<std::size_t>(firstBad);
         const Vector& x = f_.position[i];
-        const bool finite = std::isfinite(x.x()) && std::isfinite(x.y()) &&
-                            std::isfinite(f_.velocity[i].x()) &&
-                            std::isfinite(f_.velocity[i].y()) &&
-                            std::isfinite(f_.angularVelocity[i]);
+        const bool finite =
+            std::isfinite(x.x()) && std::isfinite(x.y()) && std::isfinite(f_.velocity[i].x()) &&
+            std::isfinite(f_.velocity[i].y()) && std::isfinite(f_.angularVelocity[i]);
         badBody(firstBad,
                 finite ? fmt::format("left the domain [{:g}, {:g}] x [{:g}, {:g}] m: it is at "
                                      "({:g}, {:g}) m with velocity ({:g}, {:g}) m/s",
-                                     domainMin_.x(), domainMax_.x(), domainMin_.y(),
-                                     domainMax_.y(), x.x(), x.y(), f_.velocity[i].x(),
-                                     f_.velocity[i].y())
+                                     domainMin_.x(), domainMax_.x(), domainMin_.y(), domainMax_.y(),
+                                     x.x(), x.y(), f_.velocity[i].x(), f_.velocity[i].y())
                        : "has a non-finite position, velocity or angular velocity",
                 step, t + h);
     }
@@ -699,13 +700,13 @@ void DemSystem::integrate(double t, double h, long step) {
 
 void DemSystem::badBody(Label b, const std::string& what, long step, double t) const {
     const auto i = static_cast<std::size_t>(b);
-    throw NumericalError(fmt::format("body {} {}", f_.bodyId[i], what),
-                         fmt::format("body index {} (bodyId {}), diameter {:g} m", b, f_.bodyId[i],
-                                     f_.diameter[i]),
-                         step, t,
-                         "check the walls that should hold it; a too stiff contact or too "
-                         "large deltaT (see the contact time printed at start-up) makes the "
-                         "DEM unstable");
+    throw NumericalError(
+        fmt::format("body {} {}", f_.bodyId[i], what),
+        fmt::format("body index {} (bodyId {}), diameter {:g} m", b, f_.bodyId[i], f_.diameter[i]),
+        step, t,
+        "check the walls that should hold it; a too stiff contact or too "
+        "large deltaT (see the contact time printed at start-up) makes the "
+        "DEM unstable");
 }
 
 void DemSystem::evaluateMonitors(double t) {

@@ -61,10 +61,10 @@ namespace fvp::dem {
 /// What an arrival monitor watches: a body surface within `tolerance` of a named wall, or of the
 /// vertical line x = `x`, at a time >= startTime.
 struct ArrivalSpec {
-    std::string wall;      ///< wall name, or empty to watch the line x = x
-    double x = 0.0;        ///< m
-    double tolerance = 0;  ///< m
-    double startTime = 0;  ///< s
+    std::string wall;     ///< wall name, or empty to watch the line x = x
+    double x = 0.0;       ///< m
+    double tolerance = 0; ///< m
+    double startTime = 0; ///< s
 };
 
 /// The first arrival seen by a monitor.
@@ -76,10 +76,10 @@ struct ArrivalRecord {
 
 /// One active contact of the last sub-step.
 struct ContactInfo {
-    Label body = 0;        ///< index of body i
-    Label other = -1;      ///< index of body j, or -1 for a wall
-    Label wall = -1;       ///< wall index, or -1 for a body pair
-    double overlap = 0.0;  ///< delta, m
+    Label body = 0;               ///< index of body i
+    Label other = -1;             ///< index of body j, or -1 for a wall
+    Label wall = -1;              ///< wall index, or -1 for a body pair
+    double overlap = 0.0;         ///< delta, m
     double relativeOverlap = 0.0; ///< delta / D (the smaller D of a pair)
     ContactForce force;
     ContactHistory history;
@@ -118,7 +118,9 @@ public:
     const std::vector<Wall>& walls() const { return walls_; }
     Label wallIndex(const std::string& name) const; ///< -1 if unknown
     const ContactLaw& contactLaw() const { return *law_; }
-    const ContactLaw& wallLaw(Label wall) const { return *wallLaw_[static_cast<std::size_t>(wall)]; }
+    const ContactLaw& wallLaw(Label wall) const {
+        return *wallLaw_[static_cast<std::size_t>(wall)];
+    }
     double timeStep() const { return dtDem_; }
     const Vector& gravity() const { return gravity_; }
     double referenceMass() const { return law_->setup().referenceMass; }
@@ -127,10 +129,10 @@ public:
     std::vector<ContactInfo> contacts() const;
 
     struct StepStats {
-        long subSteps = 0;          ///< in the last advance()
-        long rebuilds = 0;          ///< candidate-list rebuilds in the last advance()
-        long pairContacts = 0;      ///< active body–body contacts after the last sub-step
-        long wallContacts = 0;      ///< active body–wall contacts after the last sub-step
+        long subSteps = 0;               ///< in the last advance()
+        long rebuilds = 0;               ///< candidate-list rebuilds in the last advance()
+        long pairContacts = 0;           ///< active body–body contacts after the last sub-step
+        long wallContacts = 0;           ///< active body–wall contacts after the last sub-step
         double maxRelativeOverlap = 0.0; ///< max delta/D over all sub-steps of the last advance
     };
     const StepStats& lastStep() const { return stats_; }
@@ -177,7 +179,7 @@ private:
     [[noreturn]] void badBody(Label i, const std::string& what, long step, double t) const;
 
     // Settings.
-    double dtDem_;         ///< s
+    double dtDem_; ///< s
     long maxSubSteps_;
     Vector gravity_;
     double skinFraction_;
@@ -217,7 +219,7 @@ private:
     std::map<std::string, ArrivalRecord> savedArrivals_;
 
     StepStats stats_;
-    double stepNow_ = 0.0; ///< s, the current sub-step h
+    double stepNow_ = 0.0;          ///< s, the current sub-step h
     std::vector<std::uint8_t> bad_; ///< per body: non-finite or outside the domain
     std::size_t forcesTimer_ = 0, searchTimer_ = 0, integrateTimer_ = 0;
 };

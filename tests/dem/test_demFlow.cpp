@@ -108,8 +108,8 @@ TEST(DemFlow, RunsFromNegativeTimeAndWritesTheFunctionObjects) {
     writeCase(c, 0.04);
     const ProcessResult r = run(c);
     ASSERT_EQ(r.exitCode, 0) << r.output;
-    EXPECT_EQ(timeNames(c), (std::vector<std::string>{"-0.02", "-0.01", "0", "0.01", "0.02",
-                                                      "0.03", "0.04"}));
+    EXPECT_EQ(timeNames(c),
+              (std::vector<std::string>{"-0.02", "-0.01", "0", "0.01", "0.02", "0.03", "0.04"}));
     EXPECT_NE(r.output.find("DEM 200 sub-steps"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("disc-wall"), std::string::npos) << r.output;
     const std::string com = c.read("postProcessing/com/-0.02/centroid.dat");
@@ -167,7 +167,8 @@ TEST(DemFlow, OneAndTwoThreadsGiveTheSameBits) {
     r = run(two, "2");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     for (const std::string t : {"0", "0.01"})
-        EXPECT_TRUE(fileBytes(one.dir() / t / "state.fvp") == fileBytes(two.dir() / t / "state.fvp"))
+        EXPECT_TRUE(fileBytes(one.dir() / t / "state.fvp") ==
+                    fileBytes(two.dir() / t / "state.fvp"))
             << t;
 }
 

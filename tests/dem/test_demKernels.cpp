@@ -70,8 +70,7 @@ TEST(DemKernels, NormalSprings) {
     EXPECT_DOUBLE_EQ(kernel::incrementalSpring(1e7, g, 100.0), 100.0 + 1e7 * 0.5 * 1e-6);
     // Hertz: F = 4/3 E* sqrt(R*) delta^1.5 / depth, dF/d delta = 2 E* sqrt(R* delta)/depth.
     const NormalResponse h = kernel::hertz(1e9, 2.0, g);
-    EXPECT_NEAR(h.elastic, 4.0 / 3.0 * 1e9 * std::sqrt(0.0025) * std::pow(2e-5, 1.5) / 2.0,
-                1e-9);
+    EXPECT_NEAR(h.elastic, 4.0 / 3.0 * 1e9 * std::sqrt(0.0025) * std::pow(2e-5, 1.5) / 2.0, 1e-9);
     EXPECT_NEAR(h.stiffness, 2.0 * 1e9 * std::sqrt(0.0025 * 2e-5) / 2.0, 1e-6);
     // Its stiffness is the derivative of its force.
     const double eps = 1e-9;
@@ -205,7 +204,8 @@ TEST(DemContactLaw, IncompatibleCombinationsAreInputErrorsAtStartUp) {
                  InputError);
     EXPECT_THROW(law("  damping: {type: viscous, viscous: {alphaCn: 0.3, normalCoefficient: 1}}\n"),
                  InputError);
-    EXPECT_THROW(law("  damping: {type: restitution, restitution: {coefficient: 0}}\n"), InputError);
+    EXPECT_THROW(law("  damping: {type: restitution, restitution: {coefficient: 0}}\n"),
+                 InputError);
     EXPECT_THROW(law("  normal: {type: hertz}\n"), InputError); // youngsModulus is required
     EXPECT_THROW(law("  tangential: {type: coulomb}\n"), InputError);
 }

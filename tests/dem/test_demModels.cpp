@@ -26,9 +26,9 @@ TEST(DemBodies, MassConventions) {
     EXPECT_NEAR(m1.mass(0.01, 2700), 2700 * std::numbers::pi * 1e-4 / 4, 1e-15);
     EXPECT_NEAR(m1.inertia(0.01, 2700), m1.mass(0.01, 2700) * 1e-4 / 8, 1e-18);
 
-    const ParameterValues particles = demProps(
-        "bodies: {density: [2700], massModel: particles, inertiaModel: particles, "
-        "particleSpacing: 1e-3}\n");
+    const ParameterValues particles =
+        demProps("bodies: {density: [2700], massModel: particles, inertiaModel: particles, "
+                 "particleSpacing: 1e-3}\n");
     const BodyMassModel m2(particles.dict("bodies"));
     EXPECT_NEAR(m2.mass(0.01, 2700), 0.1863, 1e-12); // METHOD §10.5
     EXPECT_NEAR(m2.inertia(0.01, 2700) / m2.mass(0.01, 2700), 10.90e-6, 0.005e-6);

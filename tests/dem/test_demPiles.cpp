@@ -20,9 +20,9 @@ constexpr double D = 0.01;
 constexpr double R = 0.5 * D;
 
 struct PyramidEnd {
-    double topDrop;     ///< m, descent of the top disc
-    double bottomGap;   ///< m, gap opened between the bottom discs
-    double maxSpeed;    ///< m/s at the end
+    double topDrop;   ///< m, descent of the top disc
+    double bottomGap; ///< m, gap opened between the bottom discs
+    double maxSpeed;  ///< m/s at the end
 };
 
 PyramidEnd pyramid(double mu, double duration) {
@@ -58,19 +58,20 @@ TEST(DemPiles, PyramidThresholdIsTwoMinusSqrtThree) {
 }
 
 TEST(DemPiles, RestingPileLosesItsEnergyAndDoesNotCreep) {
-    const ParameterValues p = demProps("deltaT: 1e-5\n"
-                                       "walls:\n"
-                                       "  floor: {type: fixed, start: [0, 0], end: [0.06, 0]}\n"
-                                       "  left: {type: fixed, start: [0, 0], end: [0, 0.3]}\n"
-                                       "  right: {type: fixed, start: [0.06, 0], end: [0.06, 0.3]}\n");
+    const ParameterValues p =
+        demProps("deltaT: 1e-5\n"
+                 "walls:\n"
+                 "  floor: {type: fixed, start: [0, 0], end: [0.06, 0]}\n"
+                 "  left: {type: fixed, start: [0, 0], end: [0, 0.3]}\n"
+                 "  right: {type: fixed, start: [0.06, 0], end: [0.06, 0.3]}\n");
     // 30 discs, 5 per row on a loose lattice, dropped with random velocities.
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> kick(-0.1, 0.1);
     std::vector<Disc> discs;
     for (int k = 0; k < 30; ++k)
-        discs.push_back(Disc{Vector(0.007 + 0.0115 * (k % 5) + 0.001 * ((k / 5) % 2),
-                                    0.006 + 0.011 * (k / 5)),
-                             D, Vector(kick(rng), kick(rng))});
+        discs.push_back(
+            Disc{Vector(0.007 + 0.0115 * (k % 5) + 0.001 * ((k / 5) % 2), 0.006 + 0.011 * (k / 5)),
+                 D, Vector(kick(rng), kick(rng))});
     DemSystem s(p, makeBodies(discs));
     const double potentialScale = 30 * s.fields().mass[0] * 9.81 * D;
     double t = 0.0;

@@ -1,6 +1,7 @@
 // Verification: restitution and contact time of head-on disc–wall and disc–disc impacts with the
-// linear spring–dashpot laws, against ../shared/validation/dem_linear_spring_dashpot_restitution.csv
-// (e within 1 %, t_c within 2 %, independent of the impact speed; METHOD §10.5, §13.3 item 3).
+// linear spring–dashpot laws, against
+// ../shared/validation/dem_linear_spring_dashpot_restitution.csv (e within 1 %, t_c within 2 %,
+// independent of the impact speed; METHOD §10.5, §13.3 item 3).
 //
 // End-of-contact conventions (CSV header): without noTension the contact lasts until the
 // spring unloads (e_n <= 0, i.e. zero overlap) and the dashpot may pull at the end: columns
@@ -22,17 +23,16 @@ constexpr double R = 0.5 * D;
 
 struct Impact {
     double restitution = 0.0;
-    double contactTime = 0.0;   ///< s, sub-steps with an active contact
-    double forceTime = 0.0;     ///< s, sub-steps with a positive normal force
-    double omega0 = 0.0;        ///< sqrt(k_n / m_eff), 1/s
+    double contactTime = 0.0; ///< s, sub-steps with an active contact
+    double forceTime = 0.0;   ///< s, sub-steps with a positive normal force
+    double omega0 = 0.0;      ///< sqrt(k_n / m_eff), 1/s
 };
 
 /// Head-on impact at relative speed v0: a disc on a floor (wall) or two equal discs.
 Impact impact(const std::string& contact, bool wall, double v0, double dt = 1e-6) {
-    const std::string props = "deltaT: " + std::to_string(dt) +
-                              "\ngravity: [0, 0]\ncontact:\n" + contact +
-                              (wall ? "walls:\n  floor: {type: fixed, start: [-1, 0], end: [1, 0]}\n"
-                                    : "");
+    const std::string props =
+        "deltaT: " + std::to_string(dt) + "\ngravity: [0, 0]\ncontact:\n" + contact +
+        (wall ? "walls:\n  floor: {type: fixed, start: [-1, 0], end: [1, 0]}\n" : "");
     const ParameterValues p = demProps(props);
     std::vector<Disc> discs;
     const double gap = 0.37 * v0 * dt; // contact starts inside the first sub-steps
@@ -91,8 +91,8 @@ int checkCsv(double steps, double maxZeta, bool pairs) {
             const Impact a = impact(viscous(alpha, false, steps), wall, 1.0);
             const double e = std::stod(row.at("e_overlap"));
             const double w0tc = std::stod(row.at("w0_tc_overlap"));
-            const std::string what = (wall ? "disc-wall" : "disc-disc") + std::string(" zeta ") +
-                                     row.at("zeta");
+            const std::string what =
+                (wall ? "disc-wall" : "disc-disc") + std::string(" zeta ") + row.at("zeta");
             EXPECT_NEAR(a.restitution, e, 0.01 * e + 1e-4) << what;
             EXPECT_NEAR(a.omega0 * a.contactTime, w0tc, 0.02 * w0tc) << what;
 

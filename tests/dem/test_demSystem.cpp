@@ -86,9 +86,9 @@ TEST(DemSystem, SubCyclesWithStepsNoLongerThanDeltaT) {
 }
 
 TEST(DemSystem, StepsLandOnWallEvents) {
-    const ParameterValues p = demProps(
-        "deltaT: 1e-5\nwalls:\n  plate: {type: removeAt, start: [0, 0], end: [0, 1], "
-        "removeAt: {time: 0}}\n");
+    const ParameterValues p =
+        demProps("deltaT: 1e-5\nwalls:\n  plate: {type: removeAt, start: [0, 0], end: [0, 1], "
+                 "removeAt: {time: 0}}\n");
     DemSystem s(p, makeBodies({{Vector(0.5, 0.5), 0.01}}));
     EXPECT_NEAR(s.maxDeltaT(-0.0042), 0.0042, 1e-15);
     EXPECT_DOUBLE_EQ(s.maxDeltaT(-1.0), 1000 * 1e-5);
@@ -104,8 +104,8 @@ void run(DemSystem& s, double& t, int steps) {
 }
 
 TEST(DemSystem, RestartFromTheStateIsBitwiseIdentical) {
-    const std::string props = "deltaT: 1e-5\nmaxSubSteps: 100\n" + boxWalls +
-                              "search: {skin: 0.05}\n";
+    const std::string props =
+        "deltaT: 1e-5\nmaxSubSteps: 100\n" + boxWalls + "search: {skin: 0.05}\n";
     const ParameterValues p = demProps(props);
     DemSystem whole(p, makeBodies(looseBox(20, 3)));
     double tw = 0.0;
@@ -133,8 +133,8 @@ TEST(DemSystem, RestartFromTheStateIsBitwiseIdentical) {
 
 TEST(DemSystem, ResultsDoNotDependOnTheThreadCount) {
 #ifdef _OPENMP
-    const ParameterValues p = demProps("deltaT: 1e-5\n" + boxWalls +
-                                       "search: {parallelThreshold: 0}\n");
+    const ParameterValues p =
+        demProps("deltaT: 1e-5\n" + boxWalls + "search: {parallelThreshold: 0}\n");
     const int saved = omp_get_max_threads();
     omp_set_num_threads(1);
     DemSystem one(p, makeBodies(looseBox(35, 5)));
@@ -155,10 +155,10 @@ TEST(DemSystem, ResultsDoNotDependOnTheThreadCount) {
 
 TEST(DemSystem, SerialAndThreadedCodePathsAgree) {
     // parallelThreshold 0: CellList binning and OpenMP loops; huge: serial binning and loops.
-    const ParameterValues threaded = demProps("deltaT: 1e-5\n" + boxWalls +
-                                              "search: {parallelThreshold: 0}\n");
-    const ParameterValues serial = demProps("deltaT: 1e-5\n" + boxWalls +
-                                            "search: {parallelThreshold: 1000000}\n");
+    const ParameterValues threaded =
+        demProps("deltaT: 1e-5\n" + boxWalls + "search: {parallelThreshold: 0}\n");
+    const ParameterValues serial =
+        demProps("deltaT: 1e-5\n" + boxWalls + "search: {parallelThreshold: 1000000}\n");
     DemSystem a(threaded, makeBodies(looseBox(35, 9)));
     DemSystem b(serial, makeBodies(looseBox(35, 9)));
     double ta = 0.0, tb = 0.0;
@@ -173,8 +173,8 @@ TEST(DemSystem, SerialAndThreadedCodePathsAgree) {
 TEST(DemSystem, ABodyLeavingTheDomainIsANumericalErrorNamingIt) {
     const ParameterValues p = demProps("deltaT: 1e-5\ngravity: [0, 0]\n" + boxWalls +
                                        "domain: {min: [-0.05, -0.05], max: [0.15, 0.3]}\n");
-    ParticleSet b = makeBodies({{Vector(0.05, 0.1), 0.01}, {Vector(0.05, 0.25), 0.01,
-                                                            Vector(0, 10)}});
+    ParticleSet b =
+        makeBodies({{Vector(0.05, 0.1), 0.01}, {Vector(0.05, 0.25), 0.01, Vector(0, 10)}});
     b.get<std::int64_t>("bodyId")[1] = 42;
     DemSystem s(p, std::move(b));
     try {

@@ -10,8 +10,11 @@ namespace fvp::dem::damping {
 
 ParameterSchema Restitution::schema() {
     ParameterSchema s("restitution");
-    s.real("coefficient").required().min(0.0, false).max(1.0).doc(
-        "coefficient of restitution e (contact ending at zero overlap)");
+    s.real("coefficient")
+        .required()
+        .min(0.0, false)
+        .max(1.0)
+        .doc("coefficient of restitution e (contact ending at zero overlap)");
     return s;
 }
 

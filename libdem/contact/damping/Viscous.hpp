@@ -13,7 +13,8 @@
 //     contact:
 //       damping:
 //         type: viscous
-//         viscous: { alphaCn: 0.3 }      # or { normalCoefficient: 2.8e3, tangentialCoefficient: 1.7e3 }
+//         viscous: { alphaCn: 0.3 }      # or { normalCoefficient: 2.8e3,
+//         tangentialCoefficient: 1.7e3 }
 //
 // Parameters
 //   alphaCn                -        alpha_cn, default 0.3 [Z09]
@@ -29,7 +30,8 @@ class Viscous : public DampingModel {
 public:
     static ParameterSchema schema();
     static std::string description() {
-        return "linear dashpots c_n = alpha_cn 2 sqrt(m k_n), c_s = c_n/sqrt(2(1+nu)) (eqs. 26, 28)";
+        return "linear dashpots c_n = alpha_cn 2 sqrt(m k_n), c_s = c_n/sqrt(2(1+nu)) (eqs. 26, "
+               "28)";
     }
     Viscous(const ModelChoice& choice, const ContactSetup& setup, const NormalModel& normal);
 

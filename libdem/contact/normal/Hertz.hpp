@@ -9,10 +9,10 @@
 //   power-law force–approach relation (Johnson 1985, ch. 4: in plane contact the approach is only
 //   defined relative to a datum and grows like P ln(1/P)). We therefore use the point-contact
 //   (sphere) law of Hertz theory (Johnson 1985, ch. 4) with the discs' radii — the common
-//   "Hertz with effective radius" that 2D DEM codes evaluate for discs. That law gives a force in N; in our per-unit-length convention it is divided by
-//   `depth` (default 1 m, so the number is the one of the point-contact formula, as in those
-//   codes). The contact ends when the overlap does.
-//   Viscous damping from alpha_cn needs a constant k_n and is refused with hertz; use
+//   "Hertz with effective radius" that 2D DEM codes evaluate for discs. That law gives a force in
+//   N; in our per-unit-length convention it is divided by `depth` (default 1 m, so the number is
+//   the one of the point-contact formula, as in those codes). The contact ends when the overlap
+//   does. Viscous damping from alpha_cn needs a constant k_n and is refused with hertz; use
 //   `restitution` (c_n = 2 zeta sqrt(m_eff dF/d delta), the delta^{1/4} scaling of
 //   Tsuji et al. 1992) or give viscous.normalCoefficient. The tangential spring uses
 //   k_s = (dF/d delta)/(2 (1 + nu)) per contact unless its stiffness is given.

@@ -9,8 +9,10 @@ namespace fvp::dem::tangential {
 ParameterSchema IncrementalCoulomb::schema() {
     ParameterSchema s("incrementalCoulomb");
     s.real("friction").defaultValue(0.3).nonNegative().doc("Coulomb friction coefficient mu_f");
-    s.real("stiffness").unit("N/m^2").positive().doc(
-        "k_s per unit length, given directly (default k_n/(2(1+nu)), eq. 27)");
+    s.real("stiffness")
+        .unit("N/m^2")
+        .positive()
+        .doc("k_s per unit length, given directly (default k_n/(2(1+nu)), eq. 27)");
     return s;
 }
 
@@ -24,9 +26,8 @@ IncrementalCoulomb::IncrementalCoulomb(const ModelChoice& choice, const ContactS
         ks_ = kernel::shearStiffness(*kn, setup.poissonRatio);
 }
 
-TangentialResult IncrementalCoulomb::respond(const ContactGeometry& g,
-                                             const NormalResponse& normal, double cs,
-                                             double es) const {
+TangentialResult IncrementalCoulomb::respond(const ContactGeometry& g, const NormalResponse& normal,
+                                             double cs, double es) const {
     const double ks = ks_ ? *ks_ : stiffnessRatio_ * normal.stiffness;
     return kernel::incrementalCoulomb(ks, cs, mu_, normal.elastic, g, es);
 }

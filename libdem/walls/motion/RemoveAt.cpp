@@ -12,6 +12,8 @@ ParameterSchema RemoveAt::schema() {
 
 RemoveAt::RemoveAt(const ModelChoice& choice) : time_(choice.coeffs->real("time")) {}
 
-std::string RemoveAt::summary() const { return fmt::format("removeAt t = {:g} s", time_); }
+std::string RemoveAt::summary() const {
+    return fmt::format("removeAt t = {:g} s", time_);
+}
 
 } // namespace fvp::dem::wallMotion

@@ -18,10 +18,9 @@ Translate::Translate(const ModelChoice& choice)
     : velocity_(choice.coeffs->vector("velocity")), start_(choice.coeffs->real("startTime")),
       end_(choice.coeffs->has("endTime") ? choice.coeffs->real("endTime") : great) {
     if (!(end_ > start_))
-        throw choice.coeffs->error("endTime",
-                                   fmt::format("endTime {} is not after startTime {}", end_,
-                                               start_),
-                                   "make endTime > startTime, or leave it out");
+        throw choice.coeffs->error(
+            "endTime", fmt::format("endTime {} is not after startTime {}", end_, start_),
+            "make endTime > startTime, or leave it out");
 }
 
 Vector Translate::displacement(double t) const {
