@@ -1,0 +1,4 @@
+# Verification against outside references that need a whole run (label verification).
+add_test(NAME verification.demCollapseOverlap12 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demCollapseOverlap.sh)
+set_tests_properties(verification.demCollapseOverlap12 PROPERTIES LABELS verification TIMEOUT 600
+    ENVIRONMENT "PATH=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}:$ENV{PATH}")
