@@ -1,5 +1,5 @@
 # libcore: infrastructure shared by every physics library; no physics.
-file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS
+file(GLOB core_sources CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/config/*.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/error/*.cpp
