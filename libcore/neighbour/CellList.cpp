@@ -7,11 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-#ifdef _OPENMP
-#define FVP_OMP_PARALLEL_FOR _Pragma("omp parallel for schedule(static)")
-#else
-#define FVP_OMP_PARALLEL_FOR
-#endif
+#include "libcore/util/OpenMP.hpp"
 
 namespace fvp {
 
@@ -107,6 +103,7 @@ void CellList::build(std::span<const Vector> positions, double cellSize) {
 
     // 3. Cell of every particle (independent per particle).
     const auto nl = static_cast<Label>(n);
+    const bool fvpParallel = useThreads(nl);
     FVP_OMP_PARALLEL_FOR
     for (Label i = 0; i < nl; ++i)
         cellOfParticle_[static_cast<std::size_t>(i)] =

@@ -10,12 +10,7 @@
 #include <cmath>
 #include <limits>
 
-#ifdef _OPENMP
-#include <omp.h>
-#define FVP_OMP_PARALLEL_FOR _Pragma("omp parallel for schedule(static)")
-#else
-#define FVP_OMP_PARALLEL_FOR
-#endif
+#include "libcore/util/OpenMP.hpp"
 
 namespace fvp {
 
@@ -144,6 +139,7 @@ void NeighbourList::build(const CellList& cells, std::span<const Vector> positio
     const bool masked = !active.empty();
     const std::span<const Label> order = cells.sortedIndices();
     const auto nl = static_cast<Label>(n);
+    const bool fvpParallel = useThreads(nl);
 
     // Face slack in cell units: 8 u (n_k + 1) bounds twice the rounding error of the grid
     // coordinate (x - xmin)/h <= n_k and of the pair distance (u = unit roundoff).
