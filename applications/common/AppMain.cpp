@@ -26,13 +26,15 @@ int guardedMain(const std::string& application, const std::function<int()>& body
         return 2;
     } catch (const std::bad_alloc&) {
         std::cout.flush();
-        std::cerr << "\n" << application
+        std::cerr << "\n"
+                  << application
                   << ": Error: out of memory\n  fix:   reduce the number of particles or use a "
                      "machine with more memory\n";
         return 1;
     } catch (const std::exception& e) {
         std::cout.flush();
-        std::cerr << "\n" << application << ": Unexpected error: " << e.what()
+        std::cerr << "\n"
+                  << application << ": Unexpected error: " << e.what()
                   << "\n  fix:   please report this with the case that triggers it\n";
         return 1;
     }

@@ -178,8 +178,8 @@ void Dictionary::expandIncludes(const Layer& layer, const IncludeRoots& roots,
         } else if (fs::path(name).is_absolute()) {
             target = name;
         } else {
-            const fs::path base = layer.source->path.empty() ? roots.caseDir
-                                                             : layer.source->path.parent_path();
+            const fs::path base =
+                layer.source->path.empty() ? roots.caseDir : layer.source->path.parent_path();
             target = base / name;
         }
         std::error_code ec;
@@ -236,12 +236,18 @@ Dictionary Dictionary::fromString(const std::string& text, const std::string& na
 
 // -- structure ----------------------------------------------------------------------------------
 
-bool Dictionary::isMap() const { return layers_.empty() || layers_.front().node.IsMap(); }
-bool Dictionary::isScalar() const { return !layers_.empty() && layers_.front().node.IsScalar(); }
+bool Dictionary::isMap() const {
+    return layers_.empty() || layers_.front().node.IsMap();
+}
+bool Dictionary::isScalar() const {
+    return !layers_.empty() && layers_.front().node.IsScalar();
+}
 bool Dictionary::isSequence() const {
     return !layers_.empty() && layers_.front().node.IsSequence();
 }
-bool Dictionary::isNull() const { return layers_.empty() || layers_.front().node.IsNull(); }
+bool Dictionary::isNull() const {
+    return layers_.empty() || layers_.front().node.IsNull();
+}
 
 const Dictionary::Layer* Dictionary::layerWith(const std::string& key) const {
     if (key == includeKey)
@@ -255,7 +261,9 @@ const Dictionary::Layer* Dictionary::layerWith(const std::string& key) const {
     return nullptr;
 }
 
-bool Dictionary::has(const std::string& key) const { return layerWith(key) != nullptr; }
+bool Dictionary::has(const std::string& key) const {
+    return layerWith(key) != nullptr;
+}
 
 std::vector<std::string> Dictionary::keys() const {
     std::vector<std::string> out;
@@ -304,13 +312,13 @@ Dictionary Dictionary::at(const std::string& key) const {
     }
     if (child.empty() || key == includeKey) {
         std::vector<std::string> known = keys();
-        throw errorAt(key, fmt::format("missing required entry '{}'", key),
-                      fmt::format("add '{}: ...' to this block.{}", key,
-                                  didYouMean(key, known).empty()
-                                      ? std::string{}
-                                      : std::string(" (An entry")
-                                            .append(didYouMean(key, known))
-                                            .append(")")));
+        throw errorAt(
+            key, fmt::format("missing required entry '{}'", key),
+            fmt::format(
+                "add '{}: ...' to this block.{}", key,
+                didYouMean(key, known).empty()
+                    ? std::string{}
+                    : std::string(" (An entry").append(didYouMean(key, known)).append(")")));
     }
     return Dictionary(std::move(child), childPath(key), roots_, locationOf(key));
 }

@@ -54,7 +54,7 @@ public:
                                  const IncludeRoots& roots = {});
 
     // -- structure ------------------------------------------------------------------------------
-    bool isMap() const;      ///< a mapping (an absent optional block counts as an empty map)
+    bool isMap() const; ///< a mapping (an absent optional block counts as an empty map)
     bool isScalar() const;
     bool isSequence() const;
     bool isNull() const;

@@ -25,7 +25,9 @@ const ModelSchemaLookup& modelLookup() {
     return l;
 }
 
-std::string formatReal(double v) { return fmt::format("{}", v); }
+std::string formatReal(double v) {
+    return fmt::format("{}", v);
+}
 
 std::string kindPlaceholder(const ParameterSpec& s) {
     switch (s.kind()) {
@@ -57,7 +59,9 @@ std::string kindPlaceholder(const ParameterSpec& s) {
 
 } // namespace
 
-void setModelSchemaLookup(ModelSchemaLookup lookup) { lookupInstance() = std::move(lookup); }
+void setModelSchemaLookup(ModelSchemaLookup lookup) {
+    lookupInstance() = std::move(lookup);
+}
 
 const char* toString(ParamKind kind) {
     switch (kind) {
@@ -338,17 +342,18 @@ ModelChoice readModel(const ParameterSpec& spec, const Dictionary& d,
     } else if (!spec.defaultModelType().empty()) {
         choice.type = spec.defaultModelType();
     } else {
-        throw d.error(fmt::format("missing 'type' of the {} model '{}'", spec.family(), instanceName),
-                      fmt::format("add 'type: <name>' with <name> one of: {}", joinSorted(valid)));
+        throw d.error(
+            fmt::format("missing 'type' of the {} model '{}'", spec.family(), instanceName),
+            fmt::format("add 'type: <name>' with <name> one of: {}", joinSorted(valid)));
     }
     if (std::find(valid.begin(), valid.end(), choice.type) == valid.end())
-        throw typeAt->error(fmt::format("unknown {} model '{}'.{}", spec.family(), choice.type,
-                                        didYouMean(choice.type, valid)),
-                            fmt::format("valid {} models: {}; load a library with 'libs:' in "
-                                        "system/controlDict.yaml for others",
-                                        spec.family(),
-                                        valid.empty() ? std::string("(none registered)")
-                                                      : joinSorted(valid)));
+        throw typeAt->error(
+            fmt::format("unknown {} model '{}'.{}", spec.family(), choice.type,
+                        didYouMean(choice.type, valid)),
+            fmt::format("valid {} models: {}; load a library with 'libs:' in "
+                        "system/controlDict.yaml for others",
+                        spec.family(),
+                        valid.empty() ? std::string("(none registered)") : joinSorted(valid)));
 
     std::set<std::string> allowed{"type", choice.type};
     if (spec.wrapperSchema())
@@ -359,12 +364,12 @@ ModelChoice readModel(const ParameterSpec& spec, const Dictionary& d,
             if (allowed.count(k))
                 continue;
             if (std::find(valid.begin(), valid.end(), k) != valid.end())
-                throw d.errorAt(k,
-                                fmt::format("block '{}' holds coefficients of model '{}', but the "
-                                            "chosen type is '{}'",
-                                            k, k, choice.type),
-                                fmt::format("rename the block to '{}' or set 'type: {}'",
-                                            choice.type, k));
+                throw d.errorAt(
+                    k,
+                    fmt::format("block '{}' holds coefficients of model '{}', but the "
+                                "chosen type is '{}'",
+                                k, k, choice.type),
+                    fmt::format("rename the block to '{}' or set 'type: {}'", choice.type, k));
             std::vector<std::string> allowedList(allowed.begin(), allowed.end());
             throw d.errorAt(k,
                             fmt::format("unknown entry '{}' in the {} model block.{}", k,
@@ -378,11 +383,11 @@ ModelChoice readModel(const ParameterSpec& spec, const Dictionary& d,
     // For the shorthand `damping: viscous` the (absent) block is located at that entry.
     const Dictionary block = d.optional(choice.type);
     if (!block.isMap())
-        throw block.error(fmt::format("coefficients of '{}' must be a block of entries",
-                                      choice.type),
-                          fmt::format("write them indented below '{}:', e.g. {}: {{ key: value }}; "
-                                      "list them with: fvpInfo {} {}",
-                                      choice.type, choice.type, spec.family(), choice.type));
+        throw block.error(
+            fmt::format("coefficients of '{}' must be a block of entries", choice.type),
+            fmt::format("write them indented below '{}:', e.g. {}: {{ key: value }}; "
+                        "list them with: fvpInfo {} {}",
+                        choice.type, choice.type, spec.family(), choice.type));
     choice.coeffs = std::make_shared<ParameterValues>(schema->read(block));
     if (spec.wrapperSchema()) {
         std::set<std::string> ignore{"type", choice.type};
@@ -418,12 +423,10 @@ ParameterValues ParameterValues::fromDictionary(const ParameterSchema& schemaIn,
         if (ignore.count(key) || schema->find(key))
             continue;
         const std::string where = dict.keyPath().empty() ? dict.file() : "'" + dict.keyPath() + "'";
-        throw dict.errorAt(key,
-                           fmt::format("unknown entry '{}' in {}.{}", key, where,
-                                       didYouMean(key, known)),
-                           known.empty() ? std::string("this block takes no entries: remove it")
-                                         : fmt::format("remove it or use one of: {}",
-                                                       joinSorted(known)));
+        throw dict.errorAt(
+            key, fmt::format("unknown entry '{}' in {}.{}", key, where, didYouMean(key, known)),
+            known.empty() ? std::string("this block takes no entries: remove it")
+                          : fmt::format("remove it or use one of: {}", joinSorted(known)));
     }
 
     for (const auto& spec : schema->specs()) {
@@ -440,11 +443,11 @@ ParameterValues ParameterValues::fromDictionary(const ParameterSchema& schemaIn,
             if (!spec.defaultModelType().empty())
                 e.models.push_back(readModel(spec, dict.optional(name), name));
             else if (spec.isRequired())
-                throw dict.errorAt(name, fmt::format("missing required entry '{}' ({})", name,
-                                                     spec.docText()),
-                                   fmt::format("add '{}: {{ type: <name> }}'; list the names "
-                                               "with: fvpInfo {}",
-                                               name, spec.family()));
+                throw dict.errorAt(
+                    name, fmt::format("missing required entry '{}' ({})", name, spec.docText()),
+                    fmt::format("add '{}: {{ type: <name> }}'; list the names "
+                                "with: fvpInfo {}",
+                                name, spec.family()));
         } else if (spec.kind() == ParamKind::ModelMap) {
             // absent: no instances
         } else if (spec.defaultVal()) {
@@ -583,7 +586,8 @@ void ParameterValues::print(std::ostream& os, const std::string& indent) const {
     }
 }
 
-// -- description -----------------------------------------------------------------------------------
+// -- description
+// -----------------------------------------------------------------------------------
 
 void ParameterSchema::describe(std::ostream& os, const std::string& indent) const {
     if (specs_.empty()) {

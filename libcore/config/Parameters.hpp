@@ -40,8 +40,19 @@ namespace fvp {
 class ParameterSchema;
 class ParameterValues;
 
-enum class ParamKind { Real, Integer, Boolean, Word, String, Vec, RealList, WordList, Dict, Model,
-                       ModelMap };
+enum class ParamKind {
+    Real,
+    Integer,
+    Boolean,
+    Word,
+    String,
+    Vec,
+    RealList,
+    WordList,
+    Dict,
+    Model,
+    ModelMap
+};
 
 const char* toString(ParamKind kind);
 
@@ -55,9 +66,18 @@ class ParameterSpec {
 public:
     ParameterSpec(std::string name, ParamKind kind) : name_(std::move(name)), kind_(kind) {}
 
-    ParameterSpec& unit(std::string u) { unit_ = std::move(u); return *this; }
-    ParameterSpec& doc(std::string d) { doc_ = std::move(d); return *this; }
-    ParameterSpec& required() { required_ = true; return *this; }
+    ParameterSpec& unit(std::string u) {
+        unit_ = std::move(u);
+        return *this;
+    }
+    ParameterSpec& doc(std::string d) {
+        doc_ = std::move(d);
+        return *this;
+    }
+    ParameterSpec& required() {
+        required_ = true;
+        return *this;
+    }
     ParameterSpec& defaultValue(ParamValue v);
     ParameterSpec& defaultValue(const char* v) { return defaultValue(ParamValue(std::string(v))); }
     ParameterSpec& defaultValue(int v) { return defaultValue(ParamValue(static_cast<Label>(v))); }
@@ -65,18 +85,36 @@ public:
     ParameterSpec& defaultValue(bool v) { return defaultValue(ParamValue(v)); }
     ParameterSpec& min(double v, bool inclusive = true);
     ParameterSpec& max(double v, bool inclusive = true);
-    ParameterSpec& range(double lo, double hi) { min(lo); return max(hi); }
+    ParameterSpec& range(double lo, double hi) {
+        min(lo);
+        return max(hi);
+    }
     ParameterSpec& positive() { return min(0.0, false); }
     ParameterSpec& nonNegative() { return min(0.0, true); }
-    ParameterSpec& options(std::vector<std::string> opts) { options_ = std::move(opts); return *this; }
+    ParameterSpec& options(std::vector<std::string> opts) {
+        options_ = std::move(opts);
+        return *this;
+    }
     /// For Real/Integer/RealList: required length (RealList) — 0 means any.
-    ParameterSpec& length(std::size_t n) { length_ = n; return *this; }
+    ParameterSpec& length(std::size_t n) {
+        length_ = n;
+        return *this;
+    }
     /// For Dict: the schema of the nested block.
-    ParameterSpec& schema(std::shared_ptr<const ParameterSchema> s) { sub_ = std::move(s); return *this; }
+    ParameterSpec& schema(std::shared_ptr<const ParameterSchema> s) {
+        sub_ = std::move(s);
+        return *this;
+    }
     /// For Model/ModelMap: entries allowed beside `type` (e.g. write control of function objects).
-    ParameterSpec& wrapper(std::shared_ptr<const ParameterSchema> s) { wrapper_ = std::move(s); return *this; }
+    ParameterSpec& wrapper(std::shared_ptr<const ParameterSchema> s) {
+        wrapper_ = std::move(s);
+        return *this;
+    }
     /// For Model: default model type when the block is absent.
-    ParameterSpec& defaultModel(std::string type) { defaultModel_ = std::move(type); return *this; }
+    ParameterSpec& defaultModel(std::string type) {
+        defaultModel_ = std::move(type);
+        return *this;
+    }
 
     const std::string& name() const { return name_; }
     ParamKind kind() const { return kind_; }

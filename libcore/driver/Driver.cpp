@@ -12,13 +12,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <fstream>
-#include <algorithm>
 #include <ostream>
 #include <sstream>
 #include <unistd.h>
@@ -32,7 +32,9 @@ namespace {
 constexpr const char* stateFileName = "state.fvp";
 volatile std::sig_atomic_t stopSignal = 0;
 
-extern "C" void onStopSignal(int sig) { stopSignal = sig; }
+extern "C" void onStopSignal(int sig) {
+    stopSignal = sig;
+}
 
 /// Installs the stop handlers for the lifetime of a run and restores the previous ones.
 class SignalGuard {
@@ -92,8 +94,7 @@ const TimeDir& chooseStart(const std::vector<TimeDir>& times, const Time& time, 
         std::string names;
         for (const auto& t : times)
             names += (names.empty() ? "" : ", ") + t.name;
-        throw control.error("startTime",
-                            fmt::format("no time directory for startTime {}", t0),
+        throw control.error("startTime", fmt::format("no time directory for startTime {}", t0),
                             "available times: " + names +
                                 "; set startTime to one of them, or startFrom: latestTime");
     }
@@ -110,9 +111,10 @@ RunResult runCase(const DriverOptions& options, std::ostream& log) {
     };
 
     if (!fs::is_directory(options.caseDir))
-        throw InputError(fmt::format("case directory '{}' does not exist", options.caseDir.string()),
-                         InputLocation{options.caseDir.string(), {}, -1, -1},
-                         "give the case directory with --case, or run from inside it");
+        throw InputError(
+            fmt::format("case directory '{}' does not exist", options.caseDir.string()),
+            InputLocation{options.caseDir.string(), {}, -1, -1},
+            "give the case directory with --case, or run from inside it");
     Case runCase(options.caseDir);
     const Dictionary controlDict =
         runCase.dictionary("system/controlDict.yaml", "run control: solver, times, output");
@@ -141,12 +143,11 @@ RunResult runCase(const DriverOptions& options, std::ostream& log) {
     const ModelChoice& solverChoice = control.model("solver");
 
     if (!options.requiredSolver.empty() && solverChoice.type != options.requiredSolver)
-        throw control.error("solver",
-                            fmt::format("{} runs '{}' cases, but this case's solver is '{}'",
-                                        options.application, options.requiredSolver,
-                                        solverChoice.type),
-                            fmt::format("run it with fvpRun, or set 'solver: {}'",
-                                        options.requiredSolver));
+        throw control.error(
+            "solver",
+            fmt::format("{} runs '{}' cases, but this case's solver is '{}'", options.application,
+                        options.requiredSolver, solverChoice.type),
+            fmt::format("run it with fvpRun, or set 'solver: {}'", options.requiredSolver));
 
     log << fmt::format("{} — OpenFVP\nCase: {}\n\n", options.application, runCase.dir().string());
     log << "system/controlDict.yaml (effective values):\n";
@@ -179,7 +180,7 @@ RunResult runCase(const DriverOptions& options, std::ostream& log) {
     const FunctionObjectContext foContext{runCase, start.name, time.value()};
     auto functions = createFunctionObjects(control.models("functions"), foContext);
     auto runState = [&](bool writeTime) {
-        return RunState{runCase,     *module,   time.value(), time.timeIndex(),
+        return RunState{runCase,       *module,    time.value(), time.timeIndex(),
                         time.deltaT(), start.name, writeTime};
     };
     {
@@ -248,8 +249,8 @@ RunResult runCase(const DriverOptions& options, std::ostream& log) {
 
         if (result.steps % time.logInterval() == 0 || !time.running()) {
             const double wall = wallSeconds();
-            std::string line = fmt::format("Time = {:<12} step {:<8} deltaT = {:<11.5g}", time.timeName(),
-                                           time.timeIndex(), dt);
+            std::string line = fmt::format("Time = {:<12} step {:<8} deltaT = {:<11.5g}",
+                                           time.timeName(), time.timeIndex(), dt);
             const std::string summary = module->stepSummary();
             if (!summary.empty())
                 line += "  " + summary;

@@ -4,6 +4,8 @@
 
 namespace fvp {
 
-double SolverModule::workPerStep() const { return static_cast<double>(particles().size()); }
+double SolverModule::workPerStep() const {
+    return static_cast<double>(particles().size());
+}
 
 } // namespace fvp

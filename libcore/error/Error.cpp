@@ -45,9 +45,9 @@ InputError::InputError(std::string what, InputLocation location, std::string hin
 
 NumericalError::NumericalError(std::string what, std::string entity, long step, double time,
                                std::string hint)
-    : Error(std::move(what),
-            fmt::format("{}{}step {}, time {:.9g} s", entity, entity.empty() ? "" : ", ", step,
-                        time),
-            std::move(hint)) {}
+    : Error(
+          std::move(what),
+          fmt::format("{}{}step {}, time {:.9g} s", entity, entity.empty() ? "" : ", ", step, time),
+          std::move(hint)) {}
 
 } // namespace fvp

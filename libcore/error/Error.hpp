@@ -85,23 +85,23 @@ public:
 } // namespace fvp
 
 /// Always-on check for conditions a user can cause. `...` constructs the exception to throw.
-#define FVP_CHECK(cond, ...)                                                                      \
-    do {                                                                                          \
-        if (!(cond)) [[unlikely]]                                                                 \
-            throw __VA_ARGS__;                                                                    \
+#define FVP_CHECK(cond, ...)                                                                       \
+    do {                                                                                           \
+        if (!(cond)) [[unlikely]]                                                                  \
+            throw __VA_ARGS__;                                                                     \
     } while (false)
 
 /// Debug-only invariant check (a bug if it fires).
 #ifndef NDEBUG
-#define FVP_ASSERT(cond)                                                                          \
-    do {                                                                                          \
-        if (!(cond)) [[unlikely]]                                                                 \
-            throw ::fvp::InternalError(std::string("assertion failed: ") + #cond,                 \
-                                       std::string(__FILE__) + ":" + std::to_string(__LINE__),    \
-                                       "please report this as a bug");                            \
+#define FVP_ASSERT(cond)                                                                           \
+    do {                                                                                           \
+        if (!(cond)) [[unlikely]]                                                                  \
+            throw ::fvp::InternalError(std::string("assertion failed: ") + #cond,                  \
+                                       std::string(__FILE__) + ":" + std::to_string(__LINE__),     \
+                                       "please report this as a bug");                             \
     } while (false)
 #else
-#define FVP_ASSERT(cond)                                                                          \
-    do {                                                                                          \
+#define FVP_ASSERT(cond)                                                                           \
+    do {                                                                                           \
     } while (false)
 #endif

@@ -17,8 +17,7 @@ FunctionObject::FunctionObject(const ModelChoice& choice, const FunctionObjectCo
       control_(choice.wrapper ? choice.wrapper->word("writeControl") : "timeStep"),
       interval_(choice.wrapper ? choice.wrapper->real("writeInterval") : 1.0),
       enabled_(choice.wrapper ? choice.wrapper->boolean("enabled") : true) {
-    if ((control_ == "timeStep" || control_ == "writeTime") &&
-        std::floor(interval_) != interval_)
+    if ((control_ == "timeStep" || control_ == "writeTime") && std::floor(interval_) != interval_)
         throw choice.wrapper->error("writeInterval",
                                     fmt::format("writeInterval {} of function object '{}' must be "
                                                 "a whole number with writeControl: {}",
@@ -82,8 +81,8 @@ void DatFile::open() {
     std::error_code ec;
     fs::create_directories(path_.parent_path(), ec);
     if (ec)
-        throw IoError(fmt::format("cannot create directory '{}': {}",
-                                  path_.parent_path().string(), ec.message()),
+        throw IoError(fmt::format("cannot create directory '{}': {}", path_.parent_path().string(),
+                                  ec.message()),
                       path_.string(), "check the permissions of the case directory");
     out_.open(path_, std::ios::out | std::ios::trunc);
     if (!out_)
@@ -92,7 +91,8 @@ void DatFile::open() {
     out_ << "# " << title_ << "\n";
     out_ << "# " << fmt::format("{:<22}", "Time [s]");
     for (const auto& c : columns_)
-        out_ << " " << fmt::format("{:<22}", c.unit.empty() ? c.name : c.name + " [" + c.unit + "]");
+        out_ << " "
+             << fmt::format("{:<22}", c.unit.empty() ? c.name : c.name + " [" + c.unit + "]");
     out_ << "\n";
     out_.flush();
 }

@@ -123,6 +123,7 @@ void checkFieldNames(const ParticleSet& particles, const std::vector<std::string
 
 /// Build the function objects of a `functions:` block.
 std::vector<std::unique_ptr<FunctionObject>>
-createFunctionObjects(const std::vector<ModelChoice>& choices, const FunctionObjectContext& context);
+createFunctionObjects(const std::vector<ModelChoice>& choices,
+                      const FunctionObjectContext& context);
 
 } // namespace fvp

@@ -19,7 +19,7 @@ struct BodySpec {
     Vector position = Vector::Zero();
     double diameter = 0.0; ///< m
     std::int32_t material = 0;
-    double angle = 0.0;    ///< rad
+    double angle = 0.0; ///< rad
     Vector velocity = Vector::Zero();
     double angularVelocity = 0.0;
     std::string source; ///< generator instance that made it (for error messages)
@@ -62,7 +62,8 @@ public:
     };
     using Factory = fvp::Factory<SceneGenerator, const Context&>;
 
-    explicit SceneGenerator(const ModelChoice& choice) : name_(choice.instanceName), choice_(choice) {}
+    explicit SceneGenerator(const ModelChoice& choice)
+        : name_(choice.instanceName), choice_(choice) {}
     virtual ~SceneGenerator() = default;
 
     /// Add to the scene. Throw InputError (located with `error()`) for impossible geometry.

@@ -51,9 +51,9 @@ public:
                                     Base::familyName(), name, it->second.origin, origin),
                         "model registration",
                         "rename the model in one of the libraries, or load only one of them");
-        entries_.emplace(name, Entry{std::move(create), std::move(description),
-                                     std::make_shared<const ParameterSchema>(std::move(schema)),
-                                     origin});
+        entries_.emplace(name,
+                         Entry{std::move(create), std::move(description),
+                               std::make_shared<const ParameterSchema>(std::move(schema)), origin});
     }
 
     /// Register Derived with its static schema() and description() and its
@@ -82,8 +82,8 @@ public:
             throw Error(fmt::format("unknown {} model '{}'.{}", Base::familyName(), name,
                                     didYouMean(name, names())),
                         {},
-                        fmt::format("valid names: {}", names().empty() ? std::string("(none)")
-                                                                       : join(names())));
+                        fmt::format("valid names: {}",
+                                    names().empty() ? std::string("(none)") : join(names())));
         return it->second;
     }
 

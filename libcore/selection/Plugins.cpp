@@ -42,7 +42,9 @@ std::vector<std::string> candidates(const std::string& name, const fs::path& cas
 }
 } // namespace
 
-const std::vector<std::string>& loadedPlugins() { return loaded(); }
+const std::vector<std::string>& loadedPlugins() {
+    return loaded();
+}
 
 void loadPlugin(const std::string& name, const fs::path& caseDir, const InputLocation& where) {
     std::string firstError;
@@ -78,12 +80,11 @@ void loadPlugin(const std::string& name, const fs::path& caseDir, const InputLoc
     void* sym = dlsym(handle, OPENFVP_PLUGIN_SYMBOL);
     if (!sym) {
         dlclose(handle);
-        throw InputError(
-            fmt::format("library '{}' exports no registration function '{}'", name,
-                        OPENFVP_PLUGIN_SYMBOL),
-            where,
-            "define it in the plugin with OPENFVP_PLUGIN_REGISTER { ... } (see "
-            "libcore/selection/Plugins.hpp), or do not load this library");
+        throw InputError(fmt::format("library '{}' exports no registration function '{}'", name,
+                                     OPENFVP_PLUGIN_SYMBOL),
+                         where,
+                         "define it in the plugin with OPENFVP_PLUGIN_REGISTER { ... } (see "
+                         "libcore/selection/Plugins.hpp), or do not load this library");
     }
     loaded().push_back(id);
     RegistrationScope scope(fmt::format("plugin {}", used));

@@ -15,20 +15,20 @@ std::string& currentOrigin() {
 
 FamilyRegistry::FamilyRegistry() {
     // The parameter layer validates `type:` entries against this registry.
-    setModelSchemaLookup(ModelSchemaLookup{
-        [this](const std::string& name) {
-            std::vector<std::string> names;
-            if (hasFamily(name))
-                for (const auto& m : family(name).list())
-                    names.push_back(m.name);
-            return names;
-        },
-        [this](const std::string& fam, const std::string& type) {
-            for (const auto& m : family(fam).list())
-                if (m.name == type)
-                    return m.schema;
-            throw InternalError(fmt::format("no schema for {} model '{}'", fam, type));
-        }});
+    setModelSchemaLookup(ModelSchemaLookup{[this](const std::string& name) {
+                                               std::vector<std::string> names;
+                                               if (hasFamily(name))
+                                                   for (const auto& m : family(name).list())
+                                                       names.push_back(m.name);
+                                               return names;
+                                           },
+                                           [this](const std::string& fam, const std::string& type) {
+                                               for (const auto& m : family(fam).list())
+                                                   if (m.name == type)
+                                                       return m.schema;
+                                               throw InternalError(fmt::format(
+                                                   "no schema for {} model '{}'", fam, type));
+                                           }});
 }
 
 FamilyRegistry& FamilyRegistry::instance() {
@@ -46,9 +46,9 @@ std::vector<std::string> FamilyRegistry::familyNames() const {
 const FamilyRegistry::Family& FamilyRegistry::family(const std::string& name) const {
     auto it = families_.find(name);
     if (it == families_.end())
-        throw Error(fmt::format("unknown model family '{}'.{}", name,
-                                didYouMean(name, familyNames())),
-                    {}, fmt::format("families: {}", join(familyNames())));
+        throw Error(
+            fmt::format("unknown model family '{}'.{}", name, didYouMean(name, familyNames())), {},
+            fmt::format("families: {}", join(familyNames())));
     return it->second;
 }
 
@@ -56,8 +56,12 @@ RegistrationScope::RegistrationScope(std::string origin) : previous_(currentOrig
     currentOrigin() = std::move(origin);
 }
 
-RegistrationScope::~RegistrationScope() { currentOrigin() = previous_; }
+RegistrationScope::~RegistrationScope() {
+    currentOrigin() = previous_;
+}
 
-const std::string& RegistrationScope::current() { return currentOrigin(); }
+const std::string& RegistrationScope::current() {
+    return currentOrigin();
+}
 
 } // namespace fvp

@@ -21,52 +21,69 @@ WriteControl parseWriteControl(const std::string& w) {
 ParameterSchema Time::schema() {
     ParameterSchema s("system/controlDict.yaml: run control");
     s.model("solver", "solver").required().doc("solver module run by the time loop");
-    s.wordList("libs").defaultValue(ParamValue(std::vector<std::string>{}))
+    s.wordList("libs")
+        .defaultValue(ParamValue(std::vector<std::string>{}))
         .doc("plugin libraries to load (paths relative to the case, or names)");
-    s.word("startFrom").options({"firstTime", "startTime", "latestTime"})
-        .defaultValue("latestTime").doc("which time directory the run starts from");
+    s.word("startFrom")
+        .options({"firstTime", "startTime", "latestTime"})
+        .defaultValue("latestTime")
+        .doc("which time directory the run starts from");
     s.real("startTime").unit("s").defaultValue(0.0).doc("start time when startFrom: startTime");
     s.real("endTime").unit("s").required().doc("time at which the run stops");
     s.real("deltaT").unit("s").required().positive().doc("first (or fixed) time step");
     s.real("maxDeltaT").unit("s").positive().doc("upper bound of the adjustable time step");
-    s.boolean("adjustTimeStep").defaultValue(ParamValue(true))
+    s.boolean("adjustTimeStep")
+        .defaultValue(ParamValue(true))
         .doc("let the solver module choose the time step (bounded by maxDeltaT)");
-    s.word("writeControl").options({"timeStep", "runTime", "adjustableRunTime"})
-        .defaultValue("timeStep").doc("how writeInterval is counted");
-    s.real("writeInterval").required().positive()
+    s.word("writeControl")
+        .options({"timeStep", "runTime", "adjustableRunTime"})
+        .defaultValue("timeStep")
+        .doc("how writeInterval is counted");
+    s.real("writeInterval")
+        .required()
+        .positive()
         .doc("steps (timeStep) or seconds (runTime, adjustableRunTime) between writes");
-    s.integer("purgeWrite").defaultValue(0).nonNegative()
+    s.integer("purgeWrite")
+        .defaultValue(0)
+        .nonNegative()
         .doc("keep only the newest N written time directories (0 keeps all)");
-    s.integer("timePrecision").defaultValue(6).range(1, 17)
+    s.integer("timePrecision")
+        .defaultValue(6)
+        .range(1, 17)
         .doc("significant digits of time-directory names");
     s.boolean("writeAtEnd").defaultValue(ParamValue(true)).doc("always write the final time");
     s.integer("logInterval").defaultValue(1).min(1).doc("one log line every N steps");
     auto wrapper = std::make_shared<ParameterSchema>("function object write control");
-    wrapper->word("writeControl").options({"timeStep", "runTime", "adjustableRunTime", "writeTime"})
-        .defaultValue("timeStep").doc("when the function object executes");
-    wrapper->real("writeInterval").defaultValue(1.0).positive()
+    wrapper->word("writeControl")
+        .options({"timeStep", "runTime", "adjustableRunTime", "writeTime"})
+        .defaultValue("timeStep")
+        .doc("when the function object executes");
+    wrapper->real("writeInterval")
+        .defaultValue(1.0)
+        .positive()
         .doc("steps (timeStep), seconds (runTime, adjustableRunTime) or writes (writeTime)");
     wrapper->boolean("enabled").defaultValue(ParamValue(true)).doc("switch the object off");
-    s.modelMap("functions", "functionObject").wrapper(wrapper)
+    s.modelMap("functions", "functionObject")
+        .wrapper(wrapper)
         .doc("function objects: output written while the solver runs");
     return s;
 }
 
 Time::Time(const ParameterValues& p)
     : startTimeSetting_(p.real("startTime")), endTime_(p.real("endTime")),
-      deltaT0_(p.real("deltaT")),
-      maxDeltaT_(p.has("maxDeltaT") ? p.real("maxDeltaT") : great),
+      deltaT0_(p.real("deltaT")), maxDeltaT_(p.has("maxDeltaT") ? p.real("maxDeltaT") : great),
       adjust_(p.boolean("adjustTimeStep")),
       writeControl_(parseWriteControl(p.word("writeControl"))),
-      writeInterval_(p.real("writeInterval")), purgeWrite_(static_cast<int>(p.integer("purgeWrite"))),
-      precision_(static_cast<int>(p.integer("timePrecision"))), writeAtEnd_(p.boolean("writeAtEnd")),
+      writeInterval_(p.real("writeInterval")),
+      purgeWrite_(static_cast<int>(p.integer("purgeWrite"))),
+      precision_(static_cast<int>(p.integer("timePrecision"))),
+      writeAtEnd_(p.boolean("writeAtEnd")),
       logInterval_(static_cast<long>(p.integer("logInterval"))), deltaT_(p.real("deltaT")) {
     const std::string& sf = p.word("startFrom");
     startFrom_ = sf == "firstTime"   ? StartFrom::FirstTime
                  : sf == "startTime" ? StartFrom::StartTime
                                      : StartFrom::LatestTime;
-    if (writeControl_ == WriteControl::TimeStep &&
-        std::floor(writeInterval_) != writeInterval_)
+    if (writeControl_ == WriteControl::TimeStep && std::floor(writeInterval_) != writeInterval_)
         throw p.error("writeInterval",
                       fmt::format("writeInterval {} must be a whole number of steps with "
                                   "writeControl: timeStep",
@@ -78,10 +95,16 @@ Time::Time(const ParameterValues& p)
                       "make deltaT <= maxDeltaT");
 }
 
-std::string Time::timeName() const { return fvp::timeName(value_, precision_); }
-std::string Time::timeName(double t) const { return fvp::timeName(t, precision_); }
+std::string Time::timeName() const {
+    return fvp::timeName(value_, precision_);
+}
+std::string Time::timeName(double t) const {
+    return fvp::timeName(t, precision_);
+}
 
-double Time::tolerance() const { return 1e-9 * std::max(deltaT_, 1e-300); }
+double Time::tolerance() const {
+    return 1e-9 * std::max(deltaT_, 1e-300);
+}
 
 void Time::setStart(double t, long index) {
     value_ = t;
@@ -154,9 +177,13 @@ void Time::advance(double dt) {
     }
 }
 
-bool Time::running() const { return value_ < endTime_ - 1e-12 * std::max(1.0, std::abs(endTime_)); }
+bool Time::running() const {
+    return value_ < endTime_ - 1e-12 * std::max(1.0, std::abs(endTime_));
+}
 
-bool Time::writeTime() const { return writeTime_; }
+bool Time::writeTime() const {
+    return writeTime_;
+}
 
 void Time::writeState(StateWriter& state) const {
     state.put("time.value", value_);

@@ -42,7 +42,8 @@ public:
 
     explicit Time(const ParameterValues& controlDict);
 
-    // -- settings ----------------------------------------------------------------------------------
+    // -- settings
+    // ----------------------------------------------------------------------------------
     StartFrom startFrom() const { return startFrom_; }
     double startTimeSetting() const { return startTimeSetting_; }
     double endTime() const { return endTime_; }
@@ -56,7 +57,8 @@ public:
     bool writeAtEnd() const { return writeAtEnd_; }
     long logInterval() const { return logInterval_; }
 
-    // -- state ---------------------------------------------------------------------------------------
+    // -- state
+    // ---------------------------------------------------------------------------------------
     double value() const { return value_; }
     long timeIndex() const { return index_; }
     double deltaT() const { return deltaT_; }
@@ -76,7 +78,7 @@ public:
     /// rounding.
     void advance(double dt);
 
-    bool running() const;  ///< current time is before endTime
+    bool running() const;   ///< current time is before endTime
     bool writeTime() const; ///< the step just taken ends on a write time
     /// Time of the next adjustable write (adjustableRunTime) or great.
     double nextWriteTime() const;

@@ -29,8 +29,9 @@ double Timers::seconds(const std::string& name) const {
 
 double Timers::calls(const std::string& name) const {
     auto it = std::find(names_.begin(), names_.end(), name);
-    return it == names_.end() ? 0.0
-                              : static_cast<double>(calls_[static_cast<std::size_t>(it - names_.begin())]);
+    return it == names_.end()
+               ? 0.0
+               : static_cast<double>(calls_[static_cast<std::size_t>(it - names_.begin())]);
 }
 
 void Timers::report(std::ostream& os, double totalSeconds) const {

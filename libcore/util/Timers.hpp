@@ -15,7 +15,8 @@ public:
     /// Accumulates the time between construction and destruction under `name`.
     class Scope {
     public:
-        Scope(Timers& timers, std::size_t slot) : timers_(timers), slot_(slot), start_(Clock::now()) {}
+        Scope(Timers& timers, std::size_t slot)
+            : timers_(timers), slot_(slot), start_(Clock::now()) {}
         ~Scope() { timers_.add(slot_, Clock::now() - start_); }
         Scope(const Scope&) = delete;
         Scope& operator=(const Scope&) = delete;

@@ -23,9 +23,13 @@ using Vector = Eigen::Matrix<double, dim, 1, Eigen::DontAlign>;
 inline constexpr double great = std::numeric_limits<double>::max();
 
 /// 2D cross product a x b (a scalar, the z component).
-inline double cross(const Vector& a, const Vector& b) { return a.x() * b.y() - a.y() * b.x(); }
+inline double cross(const Vector& a, const Vector& b) {
+    return a.x() * b.y() - a.y() * b.x();
+}
 
 /// omega x q for a 2D angular velocity omega (about z).
-inline Vector cross(double omega, const Vector& q) { return Vector(-omega * q.y(), omega * q.x()); }
+inline Vector cross(double omega, const Vector& q) {
+    return Vector(-omega * q.y(), omega * q.x());
+}
 
 } // namespace fvp

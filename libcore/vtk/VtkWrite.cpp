@@ -11,7 +11,8 @@ namespace fs = std::filesystem;
 
 ParameterSchema VtkWrite::schema() {
     ParameterSchema s("vtkWrite");
-    s.wordList("fields").defaultValue(ParamValue(std::vector<std::string>{}))
+    s.wordList("fields")
+        .defaultValue(ParamValue(std::vector<std::string>{}))
         .doc("particle fields to write (empty: every field marked for output)");
     s.string("directory").defaultValue("VTK").doc("output directory, relative to the case");
     return s;
@@ -25,8 +26,7 @@ fs::path pvdPath(const FunctionObjectContext& ctx, const fs::path& dir) {
 
 VtkWrite::VtkWrite(const ModelChoice& choice, const FunctionObjectContext& context)
     : FunctionObject(choice, context), fields_(choice.coeffs->words("fields")),
-      coeffs_(choice.coeffs),
-      dir_(choice.coeffs->string("directory")),
+      coeffs_(choice.coeffs), dir_(choice.coeffs->string("directory")),
       pvd_(fs::exists(pvdPath(context, dir_)) ? PvdCollection::read(pvdPath(context, dir_))
                                               : PvdCollection(pvdPath(context, dir_))) {
     // Keep the series written before this run's start; this run writes the rest again.

@@ -14,13 +14,20 @@ ParameterSchema BoxPacking::schema() {
     s.vector("min").unit("m").required().doc("lower corner of the box");
     s.vector("max").unit("m").required().doc("upper corner of the box");
     s.real("diameter").unit("m").required().positive().doc("disc diameter");
-    s.integer("material").defaultValue(0).nonNegative()
+    s.integer("material")
+        .defaultValue(0)
+        .nonNegative()
         .doc("material index (bodies.density in constant/demProperties.yaml)");
-    s.word("arrangement").options({"square", "hexagonal", "random"}).defaultValue("hexagonal")
+    s.word("arrangement")
+        .options({"square", "hexagonal", "random"})
+        .defaultValue("hexagonal")
         .doc("how the discs are placed");
-    s.integer("count").defaultValue(0).nonNegative()
-        .doc("number of discs (random: required; lattices: 0 fills the box)");
-    s.real("clearance").unit("m").defaultValue(0.0).nonNegative()
+    s.integer("count").defaultValue(0).nonNegative().doc(
+        "number of discs (random: required; lattices: 0 fills the box)");
+    s.real("clearance")
+        .unit("m")
+        .defaultValue(0.0)
+        .nonNegative()
         .doc("minimum gap between discs and to the box");
     s.integer("seed").defaultValue(1).nonNegative().doc("random seed (random arrangement)");
     s.integer("maxAttempts").defaultValue(1000000).min(1).doc("random: placements tried");
@@ -28,15 +35,17 @@ ParameterSchema BoxPacking::schema() {
 }
 
 BoxPacking::BoxPacking(const ModelChoice& choice, const SceneGenerator::Context&)
-    : SceneGenerator(choice), min_(choice.coeffs->vector("min")), max_(choice.coeffs->vector("max")),
-      diameter_(choice.coeffs->real("diameter")), material_(static_cast<std::int32_t>(choice.coeffs->integer("material"))),
-      clearance_(choice.coeffs->real("clearance")), arrangement_(choice.coeffs->word("arrangement")),
-      count_(choice.coeffs->integer("count")), seed_(choice.coeffs->integer("seed")),
-      maxAttempts_(choice.coeffs->integer("maxAttempts")) {
+    : SceneGenerator(choice), min_(choice.coeffs->vector("min")),
+      max_(choice.coeffs->vector("max")), diameter_(choice.coeffs->real("diameter")),
+      material_(static_cast<std::int32_t>(choice.coeffs->integer("material"))),
+      clearance_(choice.coeffs->real("clearance")),
+      arrangement_(choice.coeffs->word("arrangement")), count_(choice.coeffs->integer("count")),
+      seed_(choice.coeffs->integer("seed")), maxAttempts_(choice.coeffs->integer("maxAttempts")) {
     const double need = diameter_ + 2 * clearance_;
     if (max_.x() - min_.x() < need || max_.y() - min_.y() < need)
-        throw error("max", fmt::format("the box {}x{} m is smaller than one disc ({} m with clearance)",
-                                       max_.x() - min_.x(), max_.y() - min_.y(), need),
+        throw error("max",
+                    fmt::format("the box {}x{} m is smaller than one disc ({} m with clearance)",
+                                max_.x() - min_.x(), max_.y() - min_.y(), need),
                     "enlarge the box or reduce diameter/clearance");
     if (arrangement_ == "random" && count_ == 0)
         throw error("count", "a random packing needs 'count'", "set count: <number of discs>");
@@ -75,9 +84,10 @@ void BoxPacking::generate(Scene& scene) const {
             }
         }
         if (count_ > 0 && placed < count_)
-            throw error("count", fmt::format("only {} discs fit in the box with a {} lattice, {} "
-                                             "requested",
-                                             placed, arrangement_, count_),
+            throw error("count",
+                        fmt::format("only {} discs fit in the box with a {} lattice, {} "
+                                    "requested",
+                                    placed, arrangement_, count_),
                         "enlarge the box, reduce count, or set count: 0 to fill the box");
         return;
     }
@@ -92,7 +102,8 @@ void BoxPacking::generate(Scene& scene) const {
     long attempts = 0;
     while (placed < count_ && attempts < maxAttempts_) {
         ++attempts;
-        const Vector p(lo.x() + uniform() * (hi.x() - lo.x()), lo.y() + uniform() * (hi.y() - lo.y()));
+        const Vector p(lo.x() + uniform() * (hi.x() - lo.x()),
+                       lo.y() + uniform() * (hi.y() - lo.y()));
         const auto c = cell(p);
         bool free = true;
         for (long dx = -1; dx <= 1 && free; ++dx)
@@ -113,8 +124,9 @@ void BoxPacking::generate(Scene& scene) const {
         ++placed;
     }
     if (placed < count_)
-        throw error("count", fmt::format("placed only {} of {} discs at random in {} attempts",
-                                         placed, count_, attempts),
+        throw error("count",
+                    fmt::format("placed only {} of {} discs at random in {} attempts", placed,
+                                count_, attempts),
                     "enlarge the box, reduce count (random packings jam near 55 % area fraction), "
                     "or use arrangement: hexagonal");
 }

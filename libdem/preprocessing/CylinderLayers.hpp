@@ -15,7 +15,8 @@
 //           clearance: 0         # m, gap between neighbouring discs and to the walls
 //
 // Row k (k = 0 at the bottom) holds n − (k mod 2) discs at
-//     x_i = x0 + c + D/2 + (k mod 2)(D + c)/2 + i (D + c),   y_k = y0 + c + D/2 + k (D + c) sin 60°.
+//     x_i = x0 + c + D/2 + (k mod 2)(D + c)/2 + i (D + c),   y_k = y0 + c + D/2 + k (D + c) sin
+//     60°.
 // With c = 0 the discs touch (the stack of the paper; initial centroid in
 // shared/validation/zhang2009_initial_com_geometry.csv).
 #pragma once

@@ -54,7 +54,7 @@ void DemSolver::printSetup(std::ostream& os) const {
 double DemSolver::workPerStep() const {
     // Body DEM steps per driver step at the nominal step: the driver prints body-steps/s.
     const double k =
-        std::ceil(system_->maxDeltaT(context().time.value()) / system_->timeStep() - 1e-9);
+        std::ceil(system_->maxDeltaT(context().time.value()) / system_->timeStep() * (1.0 - 1e-9));
     return static_cast<double>(system_->size()) * std::max(1.0, k);
 }
 

@@ -419,7 +419,9 @@ double DemSystem::maxDeltaT(double t) const {
 void DemSystem::advance(double t, double dt, long step) {
     FVP_CHECK(dt > 0.0 && std::isfinite(dt),
               InternalError(fmt::format("DemSystem::advance with dt = {}", dt)));
-    const long k = std::max(1L, static_cast<long>(std::ceil(dt / dtDem_ - 1e-9)));
+    // Relative tolerance, as the driver's: a step that lands on a write time may be longer than
+    // its nominal length by a relative 1e-9 without earning an extra sub-step.
+    const long k = std::max(1L, static_cast<long>(std::ceil(dt / dtDem_ * (1.0 - 1e-9))));
     const double h = dt / static_cast<double>(k);
     stats_ = StepStats{};
     stats_.subSteps = k;

@@ -40,7 +40,9 @@ void TempCase::write(const std::string& relative, const std::string& text) const
     out << text;
 }
 
-std::string TempCase::read(const std::string& relative) const { return fileBytes(dir_ / relative); }
+std::string TempCase::read(const std::string& relative) const {
+    return fileBytes(dir_ / relative);
+}
 
 void TempCase::copyFrom(const fs::path& source) const {
     fs::copy(source, dir_, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
@@ -92,9 +94,9 @@ int waitProcess(int pid) {
 
 ProcessResult runProcess(const std::string& program, const std::vector<std::string>& args,
                          const fs::path& workDir, double timeoutSeconds) {
-    const fs::path log = fs::temp_directory_path() /
-                         ("openfvp-proc-" + std::to_string(::getpid()) + "-" +
-                          std::to_string(std::random_device{}()) + ".log");
+    const fs::path log =
+        fs::temp_directory_path() / ("openfvp-proc-" + std::to_string(::getpid()) + "-" +
+                                     std::to_string(std::random_device{}()) + ".log");
     const int pid = startProcess(program, args, workDir, log);
     const auto start = std::chrono::steady_clock::now();
     int status = 0;

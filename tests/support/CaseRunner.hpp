@@ -28,8 +28,8 @@ private:
 };
 
 struct ProcessResult {
-    int exitCode = -1;   ///< exit status, or 128 + signal when killed
-    std::string output;  ///< stdout and stderr interleaved
+    int exitCode = -1;  ///< exit status, or 128 + signal when killed
+    std::string output; ///< stdout and stderr interleaved
 };
 
 /// Run `program args...` in `workDir`, wait, capture output.

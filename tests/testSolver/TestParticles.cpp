@@ -23,7 +23,10 @@ ParameterSchema TestParticles::propertiesSchema() {
     s.real("kick").unit("m/s").defaultValue(0.01).nonNegative().doc("random kick per step");
     s.real("courant").defaultValue(0.2).positive().doc("max |u| dt / spacing");
     s.real("spacing").unit("m").defaultValue(0.01).positive().doc("length of the Courant number");
-    s.real("stepDelay").unit("s").defaultValue(0.0).nonNegative()
+    s.real("stepDelay")
+        .unit("s")
+        .defaultValue(0.0)
+        .nonNegative()
         .doc("wall time to sleep per step (signal tests)");
     return s;
 }

@@ -78,7 +78,9 @@ void writeCase(const TempCase& c, const CaseOptions& o, int nParticles = 50) {
     w.write(c.dir() / "0" / "state.fvp");
 }
 
-ProcessResult run(const TempCase& c) { return runProcess(application("fvpRun"), {}, c.dir()); }
+ProcessResult run(const TempCase& c) {
+    return runProcess(application("fvpRun"), {}, c.dir());
+}
 
 void setEndTime(const TempCase& c, double endTime) {
     std::string s = c.read("system/controlDict.yaml");
@@ -204,8 +206,12 @@ void stopWithSignal(int sig) {
                 fileBytes(whole.dir() / "1" / "state.fvp"));
 }
 
-TEST(Driver, SigtermWritesCurrentTimeAndRestartContinuesExactly) { stopWithSignal(SIGTERM); }
-TEST(Driver, SigintWritesCurrentTimeAndRestartContinuesExactly) { stopWithSignal(SIGINT); }
+TEST(Driver, SigtermWritesCurrentTimeAndRestartContinuesExactly) {
+    stopWithSignal(SIGTERM);
+}
+TEST(Driver, SigintWritesCurrentTimeAndRestartContinuesExactly) {
+    stopWithSignal(SIGINT);
+}
 
 TEST(Driver, PurgeWriteKeepsNewestAndStart) {
     TempCase c("purge");
@@ -260,7 +266,8 @@ TEST(Driver, VtkWriteSeriesSurvivesRestart) {
     const std::string pvdName = c.dir().filename().string() + ".pvd";
     const std::string pvd = c.read("VTK/" + pvdName);
     int sets = 0;
-    for (std::size_t p = pvd.find("<DataSet"); p != std::string::npos; p = pvd.find("<DataSet", p + 1))
+    for (std::size_t p = pvd.find("<DataSet"); p != std::string::npos;
+         p = pvd.find("<DataSet", p + 1))
         ++sets;
     EXPECT_EQ(sets, 7) << pvd; // 0, 0.05, ..., 0.3
 }

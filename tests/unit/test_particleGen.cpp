@@ -54,9 +54,10 @@ TEST(ParticleGen, CylinderStacksMatchTheGeometricReference) {
     ASSERT_EQ(rows.size(), 4u) << "validation CSV not found under " << OPENFVP_VALIDATION_DIR;
     const double L = 0.26;
     for (const auto& r : rows) {
-        const Scene scene = generate(fmt::format(
-            "generators:\n  stack:\n    type: cylinderLayers\n    cylinderLayers: {{ layers: {} }}\n",
-            r.layers));
+        const Scene scene =
+            generate(fmt::format("generators:\n  stack:\n    type: cylinderLayers\n    "
+                                 "cylinderLayers: {{ layers: {} }}\n",
+                                 r.layers));
         ASSERT_EQ(static_cast<int>(scene.bodies.size()), r.count) << r.layers << " layers";
         Vector c = Vector::Zero();
         for (const auto& b : scene.bodies)

@@ -44,8 +44,8 @@ void printMarkdown() {
         const auto& f = reg.family(fam);
         std::cout << "## Family `" << fam << "`\n\n" << f.description << "\n\n";
         for (const auto& m : f.list()) {
-            std::cout << "### `" << m.name << "`\n\n" << m.description << " (" << m.origin
-                      << ")\n\n";
+            std::cout << "### `" << m.name << "`\n\n"
+                      << m.description << " (" << m.origin << ")\n\n";
             m.schema->describeMarkdown(std::cout);
             std::cout << "\n";
         }
@@ -61,7 +61,8 @@ int main(int argc, char** argv) {
     bool markdown = false;
     app.add_option("family", family, "model family (e.g. solver, functionObject)");
     app.add_option("name", name, "model name within the family");
-    app.add_option("-l,--lib", libs, "load a plugin library first (repeatable)")->allow_extra_args(false);
+    app.add_option("-l,--lib", libs, "load a plugin library first (repeatable)")
+        ->allow_extra_args(false);
     app.add_flag("--markdown", markdown, "print the reference as Markdown (for docs/)");
     try {
         app.parse(argc, argv);
@@ -116,12 +117,11 @@ int main(int argc, char** argv) {
                 return 0;
             }
         }
-        throw fvp::InputError(fmt::format("no {} model '{}'.{}", family, name,
-                                          fvp::didYouMean(name, names)),
-                              fvp::InputLocation{"command line", "name", -1, -1},
-                              fmt::format("registered: {}; a model from a plugin needs "
-                                          "--lib <library>",
-                                          names.empty() ? std::string("(none)")
-                                                        : fvp::join(names)));
+        throw fvp::InputError(
+            fmt::format("no {} model '{}'.{}", family, name, fvp::didYouMean(name, names)),
+            fvp::InputLocation{"command line", "name", -1, -1},
+            fmt::format("registered: {}; a model from a plugin needs "
+                        "--lib <library>",
+                        names.empty() ? std::string("(none)") : fvp::join(names)));
     });
 }

@@ -104,10 +104,10 @@ int main(int argc, char** argv) {
         fvp::Case c(caseDir);
         const auto all = fvp::listTimeDirectories(c.dir());
         if (all.empty())
-            throw fvp::InputError(fmt::format("no time directories with state files in '{}'",
-                                              c.dir().string()),
-                                  fvp::InputLocation{c.dir().string(), {}, -1, -1},
-                                  "run the pre-processing (particleGen) or the solver first");
+            throw fvp::InputError(
+                fmt::format("no time directories with state files in '{}'", c.dir().string()),
+                fvp::InputLocation{c.dir().string(), {}, -1, -1},
+                "run the pre-processing (particleGen) or the solver first");
         const auto times = selectTimes(all, timeSpec, latest);
         const fs::path out = c.dir() / directory;
         const fs::path pvdFile = out / (c.name() + ".pvd");
@@ -118,8 +118,9 @@ int main(int argc, char** argv) {
             fvp::ParticleSet ps;
             state.getParticles("particles", ps);
             const double t = state.has("time.value") ? state.getReal("time.value") : times[k].value;
-            const long index = state.has("time.index") ? static_cast<long>(state.getInt("time.index"))
-                                                       : static_cast<long>(k);
+            const long index = state.has("time.index")
+                                   ? static_cast<long>(state.getInt("time.index"))
+                                   : static_cast<long>(k);
             const fs::path vtu = out / fmt::format("{}_{}.vtu", c.name(), index);
             fvp::writeVtu(vtu, ps, t, fields);
             pvd.add(t, vtu);

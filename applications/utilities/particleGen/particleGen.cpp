@@ -39,7 +39,10 @@ fvp::ParameterSchema schema() {
     s.dict("domain", domain).doc("box that contains the whole scene");
     s.modelMap("generators", "particleGenerator").doc("geometry, built in the order given");
     auto perturb = std::make_shared<fvp::ParameterSchema>("perturbation");
-    perturb->real("amplitude").unit("m").defaultValue(0.0).nonNegative()
+    perturb->real("amplitude")
+        .unit("m")
+        .defaultValue(0.0)
+        .nonNegative()
         .doc("largest random displacement of each body (ensemble members)");
     perturb->integer("seed").defaultValue(0).nonNegative().doc("seed of the displacements");
     s.dict("perturbation", perturb).doc("random displacement of every body");
@@ -100,8 +103,7 @@ int main(int argc, char** argv) {
             const std::size_t before = scene.bodies.size(), beforeP = scene.particles.size();
             g->generate(scene);
             std::cout << fmt::format("generator {:<16} {:<16} {:>7} bodies {:>9} particles\n",
-                                     choice.instanceName, choice.type,
-                                     scene.bodies.size() - before,
+                                     choice.instanceName, choice.type, scene.bodies.size() - before,
                                      scene.particles.size() - beforeP);
         }
         // Geometry checks before anything is written.
@@ -110,20 +112,23 @@ int main(int argc, char** argv) {
             const auto& b = scene.bodies[i];
             if (!scene.domain.contains(b.position, -0.5 * b.diameter + 1e-9 * b.diameter))
                 throw p.dict("domain").error(
-                    "min", fmt::format("body {} of generator '{}' at ({:.6g}, {:.6g}) m with "
-                                       "diameter {:.6g} m is not inside the domain",
-                                       i, b.source, b.position.x(), b.position.y(), b.diameter),
+                    "min",
+                    fmt::format("body {} of generator '{}' at ({:.6g}, {:.6g}) m with "
+                                "diameter {:.6g} m is not inside the domain",
+                                i, b.source, b.position.x(), b.position.y(), b.diameter),
                     "move the generator's geometry inside the domain or enlarge the domain");
         }
         if (auto [i, j] = fvp::firstBodyOverlap(scene.bodies); i >= 0) {
             const auto& a = scene.bodies[static_cast<std::size_t>(i)];
             const auto& b = scene.bodies[static_cast<std::size_t>(j)];
-            const double overlap = 0.5 * (a.diameter + b.diameter) - (a.position - b.position).norm();
+            const double overlap =
+                0.5 * (a.diameter + b.diameter) - (a.position - b.position).norm();
             throw fvp::InputError(
                 fmt::format("bodies {} ('{}') and {} ('{}') overlap by {:.3g} m", i, a.source, j,
                             b.source, overlap),
-                gens.empty() ? fvp::InputLocation{"system/particleGenDict.yaml", "generators", -1, -1}
-                             : gens.front().dict.location(),
+                gens.empty()
+                    ? fvp::InputLocation{"system/particleGenDict.yaml", "generators", -1, -1}
+                    : gens.front().dict.location(),
                 "separate the generators' geometry, add clearance, or reduce the perturbation");
         }
         const auto& pert = p.dict("perturbation");
@@ -142,17 +147,17 @@ int main(int argc, char** argv) {
             for (const auto& b : scene.bodies)
                 dmin = std::min(dmin, b.diameter);
             if (auto [i2, j2] = fvp::firstBodyOverlap(scene.bodies, 2.0 * a / dmin + 1e-9); i2 >= 0)
-                throw pert.error("amplitude",
-                                 fmt::format("the perturbation makes bodies {} and {} overlap", i2,
-                                             j2),
-                                 "reduce the perturbation amplitude");
+                throw pert.error(
+                    "amplitude",
+                    fmt::format("the perturbation makes bodies {} and {} overlap", i2, j2),
+                    "reduce the perturbation amplitude");
         }
         if (scene.bodies.empty() && scene.particles.empty())
-            throw fvp::InputError("the scene is empty: the generators made no bodies and no "
-                                  "particles",
-                                  fvp::InputLocation{"system/particleGenDict.yaml", "generators",
-                                                     -1, -1},
-                                  "add a generator (fvpInfo particleGenerator lists them)");
+            throw fvp::InputError(
+                "the scene is empty: the generators made no bodies and no "
+                "particles",
+                fvp::InputLocation{"system/particleGenDict.yaml", "generators", -1, -1},
+                "add a generator (fvpInfo particleGenerator lists them)");
 
         // Refuse to overwrite results silently: a stale later time would be restarted from.
         const std::string name = fvp::timeName(scene.time);
