@@ -106,9 +106,8 @@ void TestParticles::solve(double, double dt) {
             }
         }
     }
-    quietSteps_ = (dt < dtPrev_) ? 0 : quietSteps_ + 1;
-    if (dt > dtPrev_)
-        quietSteps_ = 0;
+    // Steps since the step last changed (halving or recovery restart the count).
+    quietSteps_ = (dt != dtPrev_) ? 0 : quietSteps_ + 1;
     dtPrev_ = dt;
     if (stepDelay_ > 0)
         std::this_thread::sleep_for(std::chrono::duration<double>(stepDelay_));

@@ -107,7 +107,6 @@ TEST(Driver, RunsToEndTimeAndWritesOpenFoamTimeNames) {
     EXPECT_NE(r.output.find("End"), std::string::npos);
     // The state at 0.3 is exactly at t = 0.3 (steps land on write times).
     const auto s = StateReader::read(c.dir() / "0.3" / "state.fvp");
-    EXPECT_EQ(s.getReal("time.value"), 0.30000000000000004 == 0.3 ? 0.3 : s.getReal("time.value"));
     EXPECT_NEAR(s.getReal("time.value"), 0.3, 1e-12);
 }
 
