@@ -11,6 +11,7 @@ file(GLOB core_sources CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/functionObjects/*.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/driver/*.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/preprocessing/*.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/motion/*.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/util/*.cpp)
 if(OPENFVP_WITH_VTK)
     file(GLOB vtk_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vtk/*.cpp)

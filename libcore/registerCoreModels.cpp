@@ -3,6 +3,9 @@
 
 #include "libcore/driver/SolverModule.hpp"
 #include "libcore/functionObjects/FieldMinMax.hpp"
+#include "libcore/motion/Fixed.hpp"
+#include "libcore/motion/RemoveAt.hpp"
+#include "libcore/motion/Translate.hpp"
 #include "libcore/preprocessing/Scene.hpp"
 #include "libcore/selection/Registry.hpp"
 #ifdef OPENFVP_WITH_VTK
@@ -23,6 +26,13 @@ void registerCoreModels() {
 #ifdef OPENFVP_WITH_VTK
     functionObjects.add<VtkWrite>("vtkWrite");
 #endif
+
+    // Prescribed motions of walls and boundary particles (a DEM wall's `type:`, an FVP
+    // boundary group's `motion:`).
+    auto& motions = PrescribedMotion::Factory::instance();
+    motions.add<motion::Fixed>("fixed");
+    motions.add<motion::RemoveAt>("removeAt");
+    motions.add<motion::Translate>("translate");
 
     // The solver family exists even before any solver library registers into it, so that
     // `fvpInfo solver` and an unknown `solver:` give the list of names.

@@ -18,9 +18,6 @@
 #include "libdem/preprocessing/BoxPacking.hpp"
 #include "libdem/preprocessing/CylinderLayers.hpp"
 #include "libdem/solver/DemSolver.hpp"
-#include "libdem/walls/motion/Fixed.hpp"
-#include "libdem/walls/motion/RemoveAt.hpp"
-#include "libdem/walls/motion/Translate.hpp"
 
 namespace fvp {
 
@@ -45,11 +42,8 @@ void registerDemModels() {
     tangential.add<dem::tangential::IncrementalCoulomb>("incrementalCoulomb");
     tangential.add<dem::tangential::None>("none");
 
-    // Wall motions (the wall's `type:`).
-    auto& walls = dem::WallMotion::Factory::instance();
-    walls.add<dem::wallMotion::Fixed>("fixed");
-    walls.add<dem::wallMotion::RemoveAt>("removeAt");
-    walls.add<dem::wallMotion::Translate>("translate");
+    // Wall motions (the wall's `type:`) are the prescribedMotion family of libcore
+    // (libcore/motion/, registered by registerCoreModels()).
 
     // The pure-DEM solver module.
     SolverModule::Factory::instance().add<dem::DemSolver>("demFlow");

@@ -1,3 +1,20 @@
 # libfvp: the finite volume particle fluid (METHOD §1-6, §12).
 file(GLOB_RECURSE fvp_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-openfvp_add_library(fvp ALIAS fvp SOURCES ${fvp_sources} PUBLIC_LIBS OpenFVP::core)
+
+# The CHOLMOD linear solver (linear/Cholmod.cpp) only with OPENFVP_WITH_SUITESPARSE (the
+# top-level CMakeLists.txt finds CHOLMOD::CHOLMOD, cmake/FindCHOLMOD.cmake). CHOLMOD is linked
+# privately: no installed header includes cholmod.h.
+set(fvp_private_libs)
+if(OPENFVP_WITH_SUITESPARSE)
+    list(APPEND fvp_private_libs CHOLMOD::CHOLMOD)
+else()
+    list(REMOVE_ITEM fvp_sources ${CMAKE_CURRENT_SOURCE_DIR}/linear/Cholmod.cpp)
+endif()
+
+openfvp_add_library(fvp ALIAS fvp SOURCES ${fvp_sources} PUBLIC_LIBS OpenFVP::core
+    PRIVATE_LIBS ${fvp_private_libs})
+
+if(OPENFVP_WITH_SUITESPARSE)
+    # Seen by registerFvpModels.cpp, which registers the solver `cholmod` only then.
+    target_compile_definitions(openfvp_fvp PRIVATE OPENFVP_HAVE_CHOLMOD=1)
+endif()

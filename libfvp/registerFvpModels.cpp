@@ -2,9 +2,24 @@
 #include "libfvp/registerFvpModels.hpp"
 
 #include "libcore/selection/Registry.hpp"
+#include "libfvp/functionObjects/ColumnHeight.hpp"
+#include "libfvp/functionObjects/FluidStatistics.hpp"
+#include "libfvp/functionObjects/PressureProbes.hpp"
+#include "libfvp/functionObjects/SurgeFront.hpp"
+#include "libfvp/functionObjects/WallForces.hpp"
 #include "libfvp/kernel/FvpAsin.hpp"
 #include "libfvp/kernel/Kernel.hpp"
 #include "libfvp/kernel/Mps.hpp"
+#include "libfvp/linear/Iccg.hpp"
+#include "libfvp/linear/JacobiCg.hpp"
+#include "libfvp/linear/LinearSolver.hpp"
+#ifdef OPENFVP_HAVE_CHOLMOD
+#include "libfvp/linear/Cholmod.hpp"
+#endif
+#include "libfvp/preprocessing/FluidBlock.hpp"
+#include "libfvp/preprocessing/Plate.hpp"
+#include "libfvp/preprocessing/Tank.hpp"
+#include "libfvp/solver/FvpSolver.hpp"
 
 namespace fvp {
 
@@ -19,6 +34,32 @@ void registerFvpModels() {
     auto& kernelFactory = KernelFactory::instance();
     kernelFactory.add<kernels::FvpAsin>("fvpAsin");
     kernelFactory.add<kernels::Mps>("mps");
+
+    // Linear solvers (family fvpLinearSolver, METHOD §4.1, §4.3). cholmod only in a build with
+    // OPENFVP_WITH_SUITESPARSE=ON.
+    auto& linearSolverFactory = LinearSolverFactory::instance();
+    linearSolverFactory.add<linearSolvers::Iccg>("iccg");
+    linearSolverFactory.add<linearSolvers::JacobiCg>("jacobiCG");
+#ifdef OPENFVP_HAVE_CHOLMOD
+    linearSolverFactory.add<linearSolvers::Cholmod>("cholmod");
+#endif
+
+    // The fluid solver module (family solver, METHOD §6).
+    SolverModule::Factory::instance().add<FvpSolver>("fvpFlow");
+
+    // Function objects (family functionObject) of the FVP fluid, reached through FvpProvider.
+    auto& fluidFunctions = FunctionObject::Factory::instance();
+    fluidFunctions.add<functionObjects::SurgeFront>("surgeFront");
+    fluidFunctions.add<functionObjects::ColumnHeight>("columnHeight");
+    fluidFunctions.add<functionObjects::PressureProbes>("pressureProbes");
+    fluidFunctions.add<functionObjects::WallForces>("wallForces");
+    fluidFunctions.add<functionObjects::FluidStatistics>("fluidStatistics");
+
+    // particleGen generators (family particleGenerator, METHOD §5.3, §5.4).
+    auto& generators = SceneGenerator::Factory::instance();
+    generators.add<FluidBlock>("fluidBlock");
+    generators.add<Tank>("tank");
+    generators.add<Plate>("plate");
 }
 
 } // namespace fvp

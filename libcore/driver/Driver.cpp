@@ -257,7 +257,8 @@ RunResult runCase(const DriverOptions& options, std::ostream& log) {
             line += fmt::format("  wall {:.2f} s", wall);
             if (tty)
                 log << "\r\033[K";
-            log << line << (time.writeTime() ? "  [written]" : "") << "\n";
+            // Flushed per line: `tail -f log.<solver>` follows a run written to a file.
+            log << line << (time.writeTime() ? "  [written]" : "") << "\n" << std::flush;
             if (tty) {
                 const double frac = (time.value() - t0) / std::max(time.endTime() - t0, 1e-300);
                 const int width = 30;

@@ -8,7 +8,9 @@
 #include "libcore/selection/Factory.hpp"
 #include "libcore/util/Types.hpp"
 
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fvp {
@@ -28,7 +30,9 @@ struct BodySpec {
 /// A fluid/boundary particle to be created. `type` uses libfvp's particle-type codes.
 struct ParticleSpec {
     Vector position = Vector::Zero();
+    Vector velocity = Vector::Zero();
     std::int32_t type = 0;
+    std::int32_t group = -1;  ///< index into Scene::groups for boundary particles, -1 otherwise
     std::int64_t bodyId = -1; ///< owning body for solid particles, -1 otherwise
 };
 
@@ -40,15 +44,28 @@ struct Box {
 
 struct Scene {
     Box domain;
-    double time = 0.0; ///< time of the initial state
+    double time = 0.0;    ///< time of the initial state
+    double spacing = 0.0; ///< particle spacing dl, m (0: not given; needed to make particles)
     std::vector<BodySpec> bodies;
     std::vector<ParticleSpec> particles;
+    std::vector<std::string> groups; ///< names of the boundary-particle groups
+
+    /// Append a boundary group and return its index; fvp::Error if the name exists already.
+    std::int32_t addGroup(const std::string& name);
+    /// Index of the group `name`, -1 if there is none.
+    std::int32_t findGroup(const std::string& name) const;
 };
 
 /// The first pair of bodies that overlap by more than `relativeTolerance` of the smaller
 /// diameter, as indices, or {-1, -1}. Uses a cell grid (linear in the number of bodies).
 std::pair<long, long> firstBodyOverlap(const std::vector<BodySpec>& bodies,
                                        double relativeTolerance = 1e-9);
+
+/// The first pair (i < j, smallest i, then smallest j) of particles closer than `minDistance`,
+/// as indices, or {-1, -1} (also when minDistance <= 0). Uses a hashed cell grid of cell size
+/// minDistance (linear in the number of particles).
+std::pair<long, long> firstParticleOverlap(const std::vector<ParticleSpec>& particles,
+                                           double minDistance);
 
 /// A generator adds bodies and/or particles to the scene.
 class SceneGenerator {
@@ -72,9 +89,24 @@ public:
     const std::string& name() const { return name_; }
 
 protected:
-    /// An InputError at the generator's coefficient `key`.
+    /// An InputError at the generator's coefficient `key` (at the generator's block when the
+    /// key is not one of its coefficients).
     InputError error(const std::string& key, const std::string& what,
                      const std::string& hint = {}) const;
+
+    /// scene.spacing, or an InputError located at the generator's block when it is not set
+    /// (generators that make particles call it).
+    double spacing(const Scene& scene) const;
+
+    /// Scene::addGroup with the duplicate-name error located at the generator's block.
+    std::int32_t addGroup(Scene& scene, const std::string& group) const;
+
+    /// Number of lattice cells of size dl in [from, to]: an InputError at coefficient `key`
+    /// when (to - from) / dl is not a whole number within 1e-6 (saying by how much, and the
+    /// nearest whole values of `toName`) or is less than one. `fromName`, `toName` name the
+    /// ends in messages ("min.x", "max.x").
+    long wholeCells(double from, double to, double dl, const std::string& key,
+                    const std::string& fromName, const std::string& toName) const;
 
 private:
     std::string name_;

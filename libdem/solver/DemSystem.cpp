@@ -90,7 +90,7 @@ ParameterSchema DemSystem::schema() {
     auto bodies = std::make_shared<ParameterSchema>(BodyMassModel::schema());
     s.dict("bodies", bodies).doc("body material and mass convention");
     s.dict("contact", ContactLaw::schema()).doc("contact law of the bodies (and default of walls)");
-    s.modelMap("walls", WallMotion::familyName())
+    s.modelMap("walls", PrescribedMotion::familyName())
         .wrapper(Wall::wrapperSchema())
         .doc("wall segments, each with its motion as type");
     auto search = std::make_shared<ParameterSchema>("contact search");
@@ -179,7 +179,7 @@ DemSystem::DemSystem(const ParameterValues& props, ParticleSet bodies, Timers* t
         w.name = choice.instanceName;
         w.start = choice.wrapper->vector("start");
         w.end = choice.wrapper->vector("end");
-        w.motion = WallMotion::Factory::instance().create(choice);
+        w.motion = PrescribedMotion::Factory::instance().create(choice);
         if (choice.wrapper->isSet("contact"))
             w.ownLaw =
                 std::make_unique<ContactLaw>(choice.wrapper->dict("contact"), minMass, dtDem_);

@@ -2,8 +2,9 @@
 // (METHOD §10.1, §10.6). Walls have infinite mass and do not rotate.
 //
 // Usage (constant/demProperties.yaml): one named entry per wall in `walls:`, its motion chosen
-// by `type:` (WallMotion.hpp), beside it the segment and optionally a `contact:` block of the
-// same shape as the bodies' (ContactLaw.hpp); without it the wall takes the bodies' law.
+// by `type:` (family prescribedMotion, libcore/motion/PrescribedMotion.hpp), beside it the
+// segment and optionally a `contact:` block of the same shape as the bodies' (ContactLaw.hpp);
+// without it the wall takes the bodies' law.
 //     walls:
 //       left:  { type: fixed, start: [0, 0], end: [0, 0.26] }
 //       plate:
@@ -14,8 +15,8 @@
 //         contact: { tangential: none }
 #pragma once
 
+#include "libcore/motion/PrescribedMotion.hpp"
 #include "libdem/contact/ContactLaw.hpp"
-#include "libdem/walls/WallMotion.hpp"
 
 #include <algorithm>
 #include <memory>
@@ -38,7 +39,7 @@ struct Wall {
     std::string name;
     Vector start = Vector::Zero(); ///< m, reference position of the first end
     Vector end = Vector::Zero();   ///< m, reference position of the second end
-    std::unique_ptr<WallMotion> motion;
+    std::unique_ptr<PrescribedMotion> motion;
     std::unique_ptr<ContactLaw> ownLaw; ///< owned; null: the bodies' law
 
     Vector startAt(double t) const { return start + motion->displacement(t); }

@@ -1,4 +1,5 @@
-// Bodies (mass conventions, state layout), walls (segment distance, prescribed motions).
+// Bodies (mass conventions, state layout), walls (segment distance, their prescribedMotion).
+// prescribedMotion).
 #include "DemTestSupport.hpp"
 
 #include "libcore/io/StateFile.hpp"
@@ -97,7 +98,9 @@ TEST(DemWalls, ClosestPointHandlesTheSegmentEnds) {
     EXPECT_EQ(closestPointOnSegment(a, a, Vector(2.0, -1.0)), a);
 }
 
-TEST(DemWalls, MotionsArePureFunctionsOfTime) {
+TEST(DemWalls, WallTypesArePrescribedMotions) {
+    // The wall's `type:` selects a prescribedMotion of libcore; the motions themselves are tested
+    // in tests/unit/test_prescribedMotion.cpp.
     const ParameterValues p =
         demProps("walls:\n"
                  "  left: {type: fixed, start: [0, 0], end: [0, 1]}\n"
@@ -111,28 +114,28 @@ TEST(DemWalls, MotionsArePureFunctionsOfTime) {
     const auto& walls = p.models("walls");
     ASSERT_EQ(walls.size(), 3u);
     EXPECT_EQ(walls[0].instanceName, "left");
-    const auto fixed = WallMotion::Factory::instance().create(walls[0]);
-    const auto removed = WallMotion::Factory::instance().create(walls[1]);
-    const auto lift = WallMotion::Factory::instance().create(walls[2]);
-    EXPECT_TRUE(fixed->present(1e9));
-    EXPECT_TRUE(removed->present(-1e-9));
+    for (const ModelChoice& w : walls)
+        EXPECT_EQ(w.family, "prescribedMotion");
+    EXPECT_EQ(walls[2].wrapper->vector("end"), Vector(0.06, 0.26));
+    const auto fixed = PrescribedMotion::Factory::instance().create(walls[0]);
+    const auto removed = PrescribedMotion::Factory::instance().create(walls[1]);
+    const auto lift = PrescribedMotion::Factory::instance().create(walls[2]);
+    EXPECT_EQ(fixed->summary(), "fixed");
     EXPECT_FALSE(removed->present(0.0));
     EXPECT_EQ(removed->nextEvent(-1.0), 0.0);
-    EXPECT_EQ(removed->nextEvent(0.0), great);
-    EXPECT_EQ(lift->displacement(-0.5), Vector::Zero());
-    EXPECT_EQ(lift->velocity(-1e-9), Vector::Zero());
     EXPECT_EQ(lift->velocity(0.0), Vector(0, 2));
-    EXPECT_NEAR(lift->displacement(0.05).y(), 0.1, 1e-15);
-    EXPECT_NEAR(lift->displacement(0.5).y(), 0.2, 1e-15);
-    EXPECT_EQ(lift->velocity(0.1), Vector::Zero());
-    EXPECT_EQ(lift->nextEvent(-1.0), 0.0);
     EXPECT_EQ(lift->nextEvent(0.0), 0.1);
 }
 
 TEST(DemWalls, BadWallsAreInputErrors) {
     EXPECT_THROW(demProps("walls:\n  w: {type: fixed, start: [0, 0]}\n"), InputError);
-    EXPECT_THROW(demProps("walls:\n  w: {type: sliding, start: [0, 0], end: [1, 0]}\n"),
-                 InputError);
+    try {
+        (void)demProps("walls:\n  w: {type: sliding, start: [0, 0], end: [1, 0]}\n");
+        FAIL() << "an unknown wall type was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(e.message().find("unknown prescribedMotion model 'sliding'"), std::string::npos)
+            << e.message();
+    }
     EXPECT_THROW(demProps("walls:\n  w: {type: fixed, start: [0, 0], end: [1, 0], startt: 1}\n"),
                  InputError);
 }

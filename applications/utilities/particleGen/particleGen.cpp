@@ -1,14 +1,21 @@
 // particleGen: builds the initial state of a case from system/particleGenDict.yaml — bodies
 // (cylinder stacks, packings) and particles (fluid blocks, tanks, plates) from the registered
-// generators (fvpInfo particleGenerator) — checks the geometry (no overlapping bodies, nothing
-// outside the domain) and writes <startTime>/state.fvp. Nothing is written when a check fails.
+// generators (fvpInfo particleGenerator) — checks the geometry (no overlapping bodies, no two
+// particles closer than dl/2, nothing outside the domain) and writes <startTime>/state.fvp
+// (bodies: libdem/preprocessing/InitialBodies.hpp; particles:
+// libfvp/preprocessing/InitialParticles.hpp). Nothing is written when a check fails.
 //
 // YAML (system/particleGenDict.yaml):
 //     startTime: -1                        # s, time of the initial state (its directory name)
-//     domain: { min: [0, 0], max: [0.26, 0.26] }
+//     spacing: 0.001                       # m, particle spacing dl (needed to make particles)
+//     domain: { min: [-0.003, -0.003], max: [0.263, 0.263] }   # holds every body and particle
 //     generators:                          # run in this order
 //       stack: { type: cylinderLayers, cylinderLayers: { layers: 6 } }
+//       water: { type: fluidBlock, fluidBlock: { min: [0, 0], max: [0.06, 0.12] } }
+//       tank:  { type: tank, tank: { min: [0, 0], max: [0.26, 0.26] } }
 //     perturbation: { amplitude: 0, seed: 0 }   # random displacement of every body (ensembles)
+//
+// A particle is inside the domain when its centre is; bodies must lie inside completely.
 //
 //   particleGen [--case DIR] [--seed N] [--amplitude A] [--overwrite]
 #include "AppMain.hpp"
@@ -18,13 +25,17 @@
 #include "libcore/io/TimeDirectories.hpp"
 #include "libcore/preprocessing/Scene.hpp"
 #include "libdem/preprocessing/InitialBodies.hpp"
+#include "libfvp/particles/ParticleType.hpp"
+#include "libfvp/preprocessing/InitialParticles.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <random>
+#include <vector>
 
 namespace {
 
@@ -33,6 +44,8 @@ namespace fs = std::filesystem;
 fvp::ParameterSchema schema() {
     fvp::ParameterSchema s("system/particleGenDict.yaml");
     s.real("startTime").unit("s").defaultValue(0.0).doc("time of the initial state");
+    s.real("spacing").unit("m").positive().doc(
+        "particle spacing dl (required when a generator makes particles)");
     auto domain = std::make_shared<fvp::ParameterSchema>("domain");
     domain->vector("min").unit("m").required().doc("lower corner; everything must lie inside");
     domain->vector("max").unit("m").required().doc("upper corner");
@@ -61,6 +74,25 @@ void perturb(fvp::Scene& scene, double amplitude, long seed) {
         const double a = 2 * M_PI * uniform();
         b.position += fvp::Vector(r * std::cos(a), r * std::sin(a));
     }
+}
+
+/// "7200 fluid, 782 wall, 1576 dummy" (types that occur, in code order).
+std::string typeCounts(const fvp::Scene& scene) {
+    std::array<std::size_t, fvp::numParticleTypes> n{};
+    std::size_t other = 0;
+    for (const auto& q : scene.particles)
+        if (q.type >= 0 && q.type < fvp::numParticleTypes)
+            ++n[static_cast<std::size_t>(q.type)];
+        else
+            ++other;
+    std::string s;
+    for (int t = 0; t < fvp::numParticleTypes; ++t)
+        if (n[static_cast<std::size_t>(t)] > 0)
+            s += fmt::format("{}{} {}", s.empty() ? "" : ", ", n[static_cast<std::size_t>(t)],
+                             fvp::toString(static_cast<fvp::ParticleType>(t)));
+    if (other > 0)
+        s += fmt::format("{}{} of unknown type", s.empty() ? "" : ", ", other);
+    return s.empty() ? "none" : s;
 }
 
 } // namespace
@@ -97,10 +129,14 @@ int main(int argc, char** argv) {
         fvp::Scene scene;
         scene.time = p.real("startTime");
         scene.domain = fvp::Box{p.dict("domain").vector("min"), p.dict("domain").vector("max")};
+        scene.spacing = p.has("spacing") ? p.real("spacing") : 0.0;
+        // particleStart[k]: index of the first particle of generator k (k = n: the end).
+        std::vector<std::size_t> particleStart;
         for (const auto& choice : p.models("generators")) {
             const fvp::SceneGenerator::Context ctx{scene};
             auto g = fvp::SceneGenerator::Factory::instance().create(choice, ctx);
             const std::size_t before = scene.bodies.size(), beforeP = scene.particles.size();
+            particleStart.push_back(beforeP);
             g->generate(scene);
             std::cout << fmt::format("generator {:<16} {:<16} {:>7} bodies {:>9} particles\n",
                                      choice.instanceName, choice.type, scene.bodies.size() - before,
@@ -108,6 +144,60 @@ int main(int argc, char** argv) {
         }
         // Geometry checks before anything is written.
         const auto& gens = p.models("generators");
+        particleStart.push_back(scene.particles.size());
+        auto generatorOf = [&](std::size_t particle) { // index into gens
+            std::size_t k = 0;
+            while (particleStart[k + 1] <= particle)
+                ++k;
+            return k;
+        };
+        auto describe = [&](std::size_t i) {
+            const auto& q = scene.particles[i];
+            const auto& g = gens[generatorOf(i)];
+            const bool known = q.type >= 0 && q.type < fvp::numParticleTypes;
+            return fmt::format("particle {} ({} of generator '{}' ({})) at ({:.6g}, {:.6g}) m", i,
+                               known ? fvp::toString(static_cast<fvp::ParticleType>(q.type))
+                                     : "unknown type",
+                               g.instanceName, g.type, q.position.x(), q.position.y());
+        };
+        if (!scene.particles.empty()) {
+            if (!(scene.spacing > 0))
+                throw fvp::InputError(
+                    "the generators made particles, but the particle spacing is not set",
+                    fvp::InputLocation{"system/particleGenDict.yaml", "spacing", -1, -1},
+                    "add 'spacing: <dl in m>' at the top level, e.g. spacing: 0.001");
+            const double tol = 1e-9 * scene.spacing;
+            for (std::size_t i = 0; i < scene.particles.size(); ++i) {
+                const fvp::Vector& x = scene.particles[i].position;
+                if (scene.domain.contains(x, tol))
+                    continue;
+                bool below = false;
+                for (int d = 0; d < fvp::dim; ++d)
+                    below = below || x[d] < scene.domain.min[d] - tol;
+                throw p.dict("domain").error(
+                    below ? "min" : "max",
+                    fmt::format("{} is not inside the domain ({:.6g}, {:.6g}) to ({:.6g}, "
+                                "{:.6g}) m",
+                                describe(i), scene.domain.min.x(), scene.domain.min.y(),
+                                scene.domain.max.x(), scene.domain.max.y()),
+                    "enlarge the domain to hold every layer of boundary particles (their centres "
+                    "lie up to (layers - 1/2) dl outside the walls) or move the generator's "
+                    "geometry");
+            }
+            const double minDistance = 0.5 * scene.spacing;
+            if (auto [i, j] = fvp::firstParticleOverlap(scene.particles, minDistance); i >= 0) {
+                const auto a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);
+                const double d = (scene.particles[a].position - scene.particles[b].position).norm();
+                throw fvp::InputError(
+                    fmt::format("{} and {} are {:.3g} m apart, closer than half the spacing "
+                                "({:.3g} m)",
+                                describe(a), describe(b), d, minDistance),
+                    gens[generatorOf(b)].dict.location(),
+                    "separate the generators' geometry: on the cell-centred lattice a fluid box "
+                    "ends on the wall line (tank min/max, plate x), the walls' layers lie outside "
+                    "it");
+            }
+        }
         for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
             const auto& b = scene.bodies[i];
             if (!scene.domain.contains(b.position, -0.5 * b.diameter + 1e-9 * b.diameter))
@@ -174,10 +264,22 @@ int main(int argc, char** argv) {
             w.put("time.index", std::int64_t{0});
             if (!scene.bodies.empty())
                 fvp::dem::writeInitialBodies(scene.bodies, w);
+            if (!scene.particles.empty())
+                fvp::writeInitialParticles(scene, w);
             w.write(dir / "state.fvp");
         });
         std::cout << fmt::format("\nwrote {}/state.fvp: {} bodies, {} particles at t = {} s\n",
                                  name, scene.bodies.size(), scene.particles.size(), scene.time);
+        if (!scene.particles.empty()) {
+            std::cout << fmt::format("particles: {} (spacing {} m)\n", typeCounts(scene),
+                                     scene.spacing);
+            if (!scene.groups.empty()) {
+                std::string names;
+                for (const auto& g : scene.groups)
+                    names += (names.empty() ? "" : ", ") + g;
+                std::cout << fmt::format("boundary groups: {}\n", names);
+            }
+        }
         return 0;
     });
 }

@@ -1,27 +1,32 @@
-// removeAt: a wall at rest until a given time, then removed (the paper's plate, withdrawn at
-// t = 0 after the stack settled from t = -1 s [Z09 §3.1]).
+// removeAt: a wall (or boundary particle group) at rest until a given time, then removed (the
+// paper's plate, withdrawn at t = 0 after the stack settled from t = -1 s [Z09 §3.1]).
 //
 // Description
 //     present(t) = t < time;  velocity 0
-//   The solver lands a step on `time` so that removal happens exactly there.
+//   nextEvent() returns `time`, so that a solver lands a step on it and the removal happens
+//   exactly there.
 //
-// Usage (constant/demProperties.yaml)
+// Usage
+//   DEM wall (constant/demProperties.yaml):
 //     walls:
 //       plate:
 //         type: removeAt
 //         start: [0.06, 0]
 //         end: [0.06, 0.26]
 //         removeAt: { time: 0 }
+//   FVP boundary group (constant/fvpProperties.yaml):
+//     motion:
+//       plate: { type: removeAt, removeAt: { time: 0 } }
 //
 // Parameters
 //   time  s  removal time (default 0)
 #pragma once
 
-#include "libdem/walls/WallMotion.hpp"
+#include "libcore/motion/PrescribedMotion.hpp"
 
-namespace fvp::dem::wallMotion {
+namespace fvp::motion {
 
-class RemoveAt : public WallMotion {
+class RemoveAt : public PrescribedMotion {
 public:
     static ParameterSchema schema();
     static std::string description() { return "wall at rest until 'time', then removed"; }
@@ -35,4 +40,4 @@ private:
     double time_; ///< s
 };
 
-} // namespace fvp::dem::wallMotion
+} // namespace fvp::motion

@@ -1,30 +1,36 @@
-// translate: a wall at rest until `startTime`, then translating with a constant velocity (the
-// plate pulled up at 2 m/s, METHOD §5.4, §10.6), optionally stopping at `endTime`.
+// translate: a wall (or boundary particle group) at rest until `startTime`, then translating with
+// a constant velocity (the plate pulled up at 2 m/s, METHOD §5.4, §10.6), optionally stopping at
+// `endTime`.
 //
 // Description
 //     displacement(t) = velocity * clamp(t - startTime, 0, endTime - startTime)
 //     velocity(t)     = velocity for startTime <= t < endTime, else 0
-//   The wall velocity enters the relative contact velocity (METHOD §10.3: u_jj = u_wall).
+//   For a DEM wall the velocity enters the relative contact velocity (METHOD §10.3:
+//   u_jj = u_wall); FVP plate particles carry it as their prescribed u.
 //
-// Usage (constant/demProperties.yaml)
+// Usage
+//   DEM wall (constant/demProperties.yaml):
 //     walls:
 //       plate:
 //         type: translate
 //         start: [0.06, 0]
 //         end: [0.06, 0.26]
 //         translate: { velocity: [0, 2], startTime: 0 }
+//   FVP boundary group (constant/fvpProperties.yaml):
+//     motion:
+//       plate: { type: translate, translate: { velocity: [0, 2], startTime: 0 } }
 //
 // Parameters
 //   velocity   m/s  wall velocity (required)
 //   startTime  s    start of the motion (default 0)
-//   endTime    s    end of the motion (default: never)
+//   endTime    s    end of the motion (default: never); must be after startTime
 #pragma once
 
-#include "libdem/walls/WallMotion.hpp"
+#include "libcore/motion/PrescribedMotion.hpp"
 
-namespace fvp::dem::wallMotion {
+namespace fvp::motion {
 
-class Translate : public WallMotion {
+class Translate : public PrescribedMotion {
 public:
     static ParameterSchema schema();
     static std::string description() {
@@ -43,4 +49,4 @@ private:
     double end_;      ///< s
 };
 
-} // namespace fvp::dem::wallMotion
+} // namespace fvp::motion

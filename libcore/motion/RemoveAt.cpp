@@ -1,8 +1,8 @@
-#include "libdem/walls/motion/RemoveAt.hpp"
+#include "libcore/motion/RemoveAt.hpp"
 
 #include <fmt/format.h>
 
-namespace fvp::dem::wallMotion {
+namespace fvp::motion {
 
 ParameterSchema RemoveAt::schema() {
     ParameterSchema s("removeAt");
@@ -16,4 +16,4 @@ std::string RemoveAt::summary() const {
     return fmt::format("removeAt t = {:g} s", time_);
 }
 
-} // namespace fvp::dem::wallMotion
+} // namespace fvp::motion

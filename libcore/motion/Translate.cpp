@@ -1,10 +1,10 @@
-#include "libdem/walls/motion/Translate.hpp"
+#include "libcore/motion/Translate.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 
-namespace fvp::dem::wallMotion {
+namespace fvp::motion {
 
 ParameterSchema Translate::schema() {
     ParameterSchema s("translate");
@@ -46,4 +46,4 @@ std::string Translate::summary() const {
                        end_ < great ? fmt::format(" to {:g} s", end_) : std::string());
 }
 
-} // namespace fvp::dem::wallMotion
+} // namespace fvp::motion

@@ -1,0 +1,1 @@
+openfvp_add_application(fvpFlow SOURCES fvpFlow.cpp LIBS openfvp_appcommon)

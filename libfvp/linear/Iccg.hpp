@@ -1,0 +1,109 @@
+// iccg: conjugate gradient preconditioned by the incomplete Cholesky factorisation IC(0), the
+// solver of the paper [Z09] for the pressure Poisson equation (METHOD §4.1) and of the implicit
+// viscous system (METHOD §4.3).
+//
+// Algorithm
+//   setMatrix(A): the factor L is lower triangular with exactly the sparsity of the lower
+//   triangle of A (zero fill-in) and L L^T = A on that pattern (Meijerink & van der Vorst 1977).
+//   It is computed row by row (row i only reads rows k < i, in ascending column order):
+//
+//       L_ik = (a_ik - sum_{m < k} L_im L_km) / L_kk        for k < i, (i, k) in pattern(A)
+//       L_ii = sqrt(a_ii - sum_{k < i} L_ik^2)
+//
+//   For an M-matrix (the PPE with eliminated Dirichlet columns, METHOD §4.1; the viscous matrix,
+//   §4.3) every pivot is positive. If a pivot is <= 0 (A not an M-matrix, or not positive
+//   definite), the factorisation is restarted on A + alpha diag(A) with alpha = 1e-3, 2e-3,
+//   4e-3, ... until every pivot is positive (Manteuffel 1980); the preconditioner then belongs
+//   to the shifted matrix while CG still solves A x = b. lastShift() reports the alpha of the
+//   last factorisation (0: none needed), shiftCount() how many factorisations needed one. A
+//   diagonal entry a_ii <= 0 cannot be shifted away: NumericalError naming the row.
+//
+//   solve(b, x): preconditioned CG from the initial guess x (linear::preconditionedCg), with
+//   M^-1 r = L^-T L^-1 r by a forward and a backward substitution. Everything is serial in a
+//   fixed order: x is bitwise the same for any OpenMP thread count. The true relative residual
+//   ||b - A x||_2 / ||b||_2 is reported.
+//
+//   Cost: the factorisation is O(sum_i sum_{k in row i} (len_i + len_k)); one iteration is one
+//   product with A, two triangular solves and three inner products, O(nnz(A)).
+//
+// Usage (system/fvpSolution.yaml)
+//     pressure:
+//       type: iccg
+//       iccg: { tolerance: 1e-9, maxIterations: 2000 }
+//
+// Parameters
+//     tolerance      -  default 1e-9, in (0, 1)  relative residual ||b - A x||_2 / ||b||_2
+//     maxIterations  -  default 2000, >= 1       CG iterations before non-convergence is reported
+//
+// References
+//   J. A. Meijerink, H. A. van der Vorst, Math. Comp. 31 (1977) 148-162 (IC(0), M-matrices).
+//   T. A. Manteuffel, Math. Comp. 34 (1980) 473-497 (shifted incomplete Cholesky).
+//   M. R. Hestenes, E. Stiefel, J. Res. Nat. Bur. Standards 49 (1952) 409-436 (CG).
+//   S. Zhang et al., J. Comput. Phys. 228 (2009) 2552-2565 (ICCG for the PPE).
+#pragma once
+
+#include "libfvp/linear/LinearSolver.hpp"
+
+#include <Eigen/SparseCore>
+
+#include <vector>
+
+namespace fvp::linearSolvers {
+
+class Iccg final : public LinearSolver {
+public:
+    using StorageIndex = SparseMatrix::StorageIndex;
+    /// The IC(0) factor L: lower triangular, compressed rows.
+    using Factor = Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor, StorageIndex>>;
+
+    /// First diagonal shift alpha of a failed factorisation; doubled at each retry.
+    static constexpr double firstShift = 1.0e-3;
+    /// Retries before giving up (alpha = 1e-3 * 2^59 ~ 6e14 makes any matrix with a positive
+    /// diagonal strictly diagonally dominant long before).
+    static constexpr int maxShiftRetries = 60;
+
+    static ParameterSchema schema();
+    static std::string description();
+
+    explicit Iccg(const ModelChoice& choice);
+
+    void setMatrix(const SparseMatrix& A) override;
+    LinearSolveReport solve(const DenseVector& b, DenseVector& x) override;
+    double tolerance() const override { return controls_.tolerance; }
+    long maxIterations() const { return controls_.maxIterations; }
+
+    /// alpha of the last factorisation (L L^T ~ A + alpha diag(A)); 0 when no shift was needed.
+    double lastShift() const { return lastShift_; }
+    /// Number of factorisations since construction that needed a shift.
+    long shiftCount() const { return shiftCount_; }
+    /// The factor of the last setMatrix (valid until the next one).
+    Factor factor() const;
+
+private:
+    class Ic0 final : public linear::Preconditioner {
+    public:
+        explicit Ic0(const Iccg& s) : s_(s) {}
+        void apply(const DenseVector& r, DenseVector& z) const override;
+
+    private:
+        const Iccg& s_;
+    };
+
+    /// Factorise A + alpha diag(A) into val_; false (and failedRow_) at the first pivot <= 0.
+    bool factorise(double alpha);
+
+    linear::SolverControls controls_;
+    const SparseMatrix* A_ = nullptr;
+    // Lower triangle of A in compressed rows (ascending columns, diagonal last in each row).
+    std::vector<StorageIndex> rowStart_, col_;
+    std::vector<double> lowerA_;  ///< values of A's lower triangle
+    std::vector<double> val_;     ///< values of L
+    std::vector<double> invDiag_; ///< 1 / L_ii
+    std::vector<StorageIndex> mark_, pos_, cursor_;
+    long failedRow_ = -1;
+    double lastShift_ = 0.0;
+    long shiftCount_ = 0;
+    linear::CgWorkspace work_;
+};
+
+} // namespace fvp::linearSolvers

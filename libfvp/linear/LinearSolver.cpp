@@ -1,0 +1,220 @@
+#include "libfvp/linear/LinearSolver.hpp"
+
+#include "libcore/config/Dictionary.hpp"
+#include "libcore/error/Error.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+namespace fvp::linear {
+
+ParameterSchema SolverControls::schema(const std::string& title, bool iterative) {
+    ParameterSchema s(title);
+    // Relative residual: dimensionless, shown as "-" like every ratio in the reference.
+    s.real("tolerance")
+        .defaultValue(1.0e-9)
+        .min(0.0, false)
+        .max(1.0, false)
+        .doc("relative residual ||b - A x||_2 / ||b||_2 at which the solve has converged");
+    if (iterative)
+        s.integer("maxIterations")
+            .defaultValue(2000)
+            .min(1.0)
+            .doc("iterations after which the solve stops and reports non-convergence");
+    return s;
+}
+
+SolverControls SolverControls::read(const ModelChoice& choice, bool iterative) {
+    SolverControls c;
+    const auto take = [&](const ParameterValues& p) {
+        c.tolerance = p.real("tolerance");
+        if (iterative)
+            c.maxIterations = static_cast<long>(p.integer("maxIterations"));
+    };
+    if (choice.coeffs) {
+        take(*choice.coeffs);
+    } else {
+        const ParameterSchema s = schema(choice.type, iterative);
+        take(s.read(Dictionary()));
+    }
+    return c;
+}
+
+void checkMatrix(const SparseMatrix& A, const std::string& solver) {
+    FVP_CHECK(A.rows() == A.cols(),
+              InternalError(fmt::format("linear solver '{}' was given a {} x {} matrix", solver,
+                                        A.rows(), A.cols()),
+                            "fvpLinearSolver", "the system matrix must be square"));
+    FVP_CHECK(
+        A.isCompressed(),
+        InternalError(fmt::format("linear solver '{}' was given an uncompressed matrix", solver),
+                      "fvpLinearSolver", "call makeCompressed() after assembly"));
+}
+
+void requireFinite(const SparseMatrix& A, const std::string& solver) {
+    const double* v = A.valuePtr();
+    const auto* outer = A.outerIndexPtr();
+    const auto* inner = A.innerIndexPtr();
+    for (Eigen::Index j = 0; j < A.outerSize(); ++j)
+        for (auto p = outer[j]; p < outer[j + 1]; ++p)
+            if (!std::isfinite(v[p]))
+                throw NumericalError(
+                    fmt::format("matrix entry ({}, {}) is {}", inner[p], j, v[p]),
+                    fmt::format("linear solver '{}'", solver), -1,
+                    std::numeric_limits<double>::quiet_NaN(),
+                    "a non-finite coefficient comes from the assembly (a NaN density, "
+                    "viscosity or pair distance)");
+}
+
+void throwNotPositiveDefinite(const std::string& solver, long row, const std::string& detail) {
+    throw NumericalError(fmt::format("the matrix is not positive definite: {}", detail),
+                         fmt::format("linear solver '{}', row {}", solver, row), -1,
+                         std::numeric_limits<double>::quiet_NaN(),
+                         "the pressure and viscous systems are SPD (METHOD §4.1, §4.3): a "
+                         "fluid region without free surface makes the PPE singular (enable "
+                         "ppe.compressibility); else the assembly is wrong");
+}
+
+void prepareSolve(const SparseMatrix* A, const DenseVector& b, DenseVector& x,
+                  const std::string& solver) {
+    FVP_CHECK(A != nullptr,
+              InternalError(fmt::format("linear solver '{}': solve() without a matrix (setMatrix() "
+                                        "not called, or it threw)",
+                                        solver),
+                            "fvpLinearSolver"));
+    FVP_CHECK(b.size() == A->rows(),
+              InternalError(fmt::format("linear solver '{}': right-hand side of size {} for a "
+                                        "matrix of size {}",
+                                        solver, b.size(), A->rows()),
+                            "fvpLinearSolver"));
+    if (x.size() == 0 && b.size() > 0)
+        x.setZero(b.size());
+    FVP_CHECK(x.size() == b.size(),
+              InternalError(fmt::format("linear solver '{}': initial guess of size {} for a "
+                                        "system of size {}",
+                                        solver, x.size(), b.size()),
+                            "fvpLinearSolver"));
+}
+
+double dot(const DenseVector& a, const DenseVector& b) {
+    const Eigen::Index n = a.size();
+    const double* x = a.data();
+    const double* y = b.data();
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    Eigen::Index i = 0;
+    for (; i + 4 <= n; i += 4) {
+        s0 += x[i] * y[i];
+        s1 += x[i + 1] * y[i + 1];
+        s2 += x[i + 2] * y[i + 2];
+        s3 += x[i + 3] * y[i + 3];
+    }
+    for (; i < n; ++i)
+        s0 += x[i] * y[i];
+    return (s0 + s1) + (s2 + s3);
+}
+
+double norm(const DenseVector& v) {
+    return std::sqrt(dot(v, v));
+}
+
+void multiply(const SparseMatrix& A, const DenseVector& x, DenseVector& y) {
+    if (y.size() != A.rows())
+        y.resize(A.rows());
+    y.setZero();
+    const double* v = A.valuePtr();
+    const auto* outer = A.outerIndexPtr();
+    const auto* inner = A.innerIndexPtr();
+    double* out = y.data();
+    for (Eigen::Index j = 0; j < A.outerSize(); ++j) {
+        const double xj = x[j];
+        for (auto p = outer[j]; p < outer[j + 1]; ++p)
+            out[inner[p]] += v[p] * xj;
+    }
+}
+
+double residual(const SparseMatrix& A, const DenseVector& b, const DenseVector& x, DenseVector& r) {
+    multiply(A, x, r);
+    const Eigen::Index n = b.size();
+    for (Eigen::Index i = 0; i < n; ++i)
+        r[i] = b[i] - r[i];
+    return norm(r);
+}
+
+LinearSolveReport preconditionedCg(const SparseMatrix& A, const DenseVector& b, DenseVector& x,
+                                   const Preconditioner& M, double tolerance, long maxIterations,
+                                   CgWorkspace& w) {
+    LinearSolveReport report;
+    const Eigen::Index n = b.size();
+    if (n == 0) {
+        report.converged = true;
+        return report;
+    }
+    const double bNorm = norm(b);
+    if (bNorm == 0.0) {
+        x.setZero();
+        report.converged = true;
+        return report;
+    }
+    for (DenseVector* v : {&w.r, &w.z, &w.p, &w.q})
+        if (v->size() != n)
+            v->resize(n);
+    DenseVector& r = w.r;
+    DenseVector& z = w.z;
+    DenseVector& p = w.p;
+    DenseVector& q = w.q;
+
+    const double target = tolerance * bNorm;
+    double rNorm = residual(A, b, x, r); // true residual
+    bool rIsTrue = true;
+    long it = 0;
+    if (std::isfinite(rNorm) && rNorm > target) {
+        M.apply(r, z);
+        p = z;
+        double rz = dot(r, z);
+        while (it < maxIterations) {
+            if (!(rz > 0.0) || !std::isfinite(rz))
+                break; // preconditioner not positive definite (or r = 0 in exact arithmetic)
+            multiply(A, p, q);
+            const double pq = dot(p, q);
+            if (!(pq > 0.0) || !std::isfinite(pq))
+                break; // A is not positive definite along p
+            const double alpha = rz / pq;
+            for (Eigen::Index i = 0; i < n; ++i) {
+                x[i] += alpha * p[i];
+                r[i] -= alpha * q[i];
+            }
+            ++it;
+            rNorm = norm(r);
+            rIsTrue = false;
+            if (!std::isfinite(rNorm))
+                break;
+            if (rNorm <= target) {
+                // The recursive residual drifts from b - A x; only the true one counts.
+                rNorm = residual(A, b, x, r);
+                rIsTrue = true;
+                if (rNorm <= target || !std::isfinite(rNorm))
+                    break;
+                M.apply(r, z); // restart from the true residual
+                p = z;
+                rz = dot(r, z);
+                continue;
+            }
+            M.apply(r, z);
+            const double rzNew = dot(r, z);
+            const double beta = rzNew / rz;
+            rz = rzNew;
+            for (Eigen::Index i = 0; i < n; ++i)
+                p[i] = z[i] + beta * p[i];
+        }
+    }
+    if (!rIsTrue)
+        rNorm = residual(A, b, x, r);
+    report.iterations = it;
+    report.residual = rNorm / bNorm;
+    report.converged = report.residual <= tolerance; // false for NaN
+    return report;
+}
+
+} // namespace fvp::linear

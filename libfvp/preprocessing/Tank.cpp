@@ -1,0 +1,100 @@
+#include "libfvp/preprocessing/Tank.hpp"
+
+#include "libfvp/particles/ParticleType.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <set>
+
+namespace fvp {
+
+ParameterSchema Tank::schema() {
+    ParameterSchema s("tank");
+    s.vector("min").unit("m").required().doc(
+        "lower left inner corner: floor line y = min.y, left wall line x = min.x");
+    s.vector("max").unit("m").required().doc(
+        "upper right inner corner: right wall line x = max.x, top line y = max.y");
+    s.integer("wallLayers").defaultValue(1).min(1).doc("layers of type wall next to the fluid");
+    s.integer("dummyLayers").defaultValue(2).nonNegative().doc("layers of type dummy beyond");
+    s.wordList("walls")
+        .options({"floor", "left", "right", "top"})
+        .defaultValue(ParamValue(std::vector<std::string>{"floor", "left", "right"}))
+        .doc("which walls exist");
+    return s;
+}
+
+Tank::Tank(const ModelChoice& choice, const SceneGenerator::Context&)
+    : SceneGenerator(choice), min_(choice.coeffs->vector("min")),
+      max_(choice.coeffs->vector("max")), wallLayers_(choice.coeffs->integer("wallLayers")),
+      dummyLayers_(choice.coeffs->integer("dummyLayers")) {
+    const auto& walls = choice.coeffs->words("walls");
+    if (walls.empty())
+        throw error("walls", "a tank needs at least one wall",
+                    "list some of floor, left, right, top");
+    std::set<std::string> seen;
+    for (const auto& w : walls)
+        if (!seen.insert(w).second)
+            throw error("walls", fmt::format("wall '{}' is listed twice", w),
+                        "list each wall once");
+    floor_ = seen.count("floor") != 0;
+    left_ = seen.count("left") != 0;
+    right_ = seen.count("right") != 0;
+    top_ = seen.count("top") != 0;
+}
+
+void Tank::generate(Scene& scene) const {
+    const double dl = spacing(scene);
+    const long nx = wholeCells(min_.x(), max_.x(), dl, "max", "min.x", "max.x");
+    const long ny = wholeCells(min_.y(), max_.y(), dl, "max", "min.y", "max.y");
+    const long layers = wallLayers_ + dummyLayers_;
+    auto typeOf = [&](long ring) {
+        return static_cast<std::int32_t>(ring < wallLayers_ ? ParticleType::Wall
+                                                            : ParticleType::Dummy);
+    };
+    auto add = [&](double x, double y, long ring, std::int32_t group) {
+        ParticleSpec p;
+        p.position = Vector(x, y);
+        p.type = typeOf(ring);
+        p.group = group;
+        scene.particles.push_back(p);
+    };
+    // Centre of the cell `k` cells from `line`: outward (-1: towards smaller coordinates).
+    auto outside = [&](double line, long k, double direction) {
+        return line + direction * (static_cast<double>(k) + 0.5) * dl;
+    };
+    // A horizontal wall (floor or top): rows k outward from `line`, x ascending, corners filled.
+    auto horizontal = [&](double line, double direction, std::int32_t group) {
+        for (long k = 0; k < layers; ++k) {
+            const double y = outside(line, k, direction);
+            if (left_)
+                for (long m = layers - 1; m >= 0; --m)
+                    add(outside(min_.x(), m, -1.0), y, std::max(m, k), group);
+            for (long i = 0; i < nx; ++i)
+                add(outside(min_.x(), i, 1.0), y, k, group);
+            if (right_)
+                for (long m = 0; m < layers; ++m)
+                    add(outside(max_.x(), m, 1.0), y, std::max(m, k), group);
+        }
+    };
+    // A side wall: rows j from the floor line up to max.y, x ascending.
+    auto vertical = [&](double line, double direction, std::int32_t group) {
+        for (long j = 0; j < ny; ++j) {
+            const double y = outside(min_.y(), j, 1.0);
+            for (long c = 0; c < layers; ++c) {
+                const long m = direction < 0 ? layers - 1 - c : c;
+                add(outside(line, m, direction), y, m, group);
+            }
+        }
+    };
+    if (floor_)
+        horizontal(min_.y(), -1.0, addGroup(scene, name() + ".floor"));
+    if (left_)
+        vertical(min_.x(), -1.0, addGroup(scene, name() + ".left"));
+    if (right_)
+        vertical(max_.x(), 1.0, addGroup(scene, name() + ".right"));
+    if (top_)
+        horizontal(max_.y(), 1.0, addGroup(scene, name() + ".top"));
+}
+
+} // namespace fvp

@@ -1,0 +1,255 @@
+#include "libfvp/solver/FvpSettings.hpp"
+
+#include "libcore/driver/Case.hpp"
+#include "libcore/error/Error.hpp"
+#include "libcore/util/Strings.hpp"
+#include "libfvp/kernel/Kernel.hpp"
+#include "libfvp/linear/LinearSolver.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+
+namespace fvp {
+
+namespace {
+
+constexpr std::array<const char*, 6> ppeSourceWords{"div_paper", "div_proj", "pnd",
+                                                    "blend",     "hs",       "hs_ecs"};
+constexpr std::array<const char*, 3> viscosityWords{"implicit", "explicit", "none"};
+
+template <std::size_t N> std::vector<std::string> words(const std::array<const char*, N>& a) {
+    return {a.begin(), a.end()};
+}
+
+template <class E, std::size_t N>
+E parse(const std::string& word, const std::array<const char*, N>& a, const char* what) {
+    for (std::size_t k = 0; k < N; ++k)
+        if (word == a[k])
+            return static_cast<E>(k);
+    throw Error(fmt::format("unknown {} '{}'.{}", what, word, didYouMean(word, words(a))), {},
+                fmt::format("valid values: {}", join(words(a))));
+}
+
+std::shared_ptr<ParameterSchema> sub(const std::string& title) {
+    return std::make_shared<ParameterSchema>(title);
+}
+
+} // namespace
+
+const char* toString(PpeSource s) {
+    return ppeSourceWords[static_cast<std::size_t>(s)];
+}
+std::vector<std::string> ppeSourceNames() {
+    return words(ppeSourceWords);
+}
+PpeSource parsePpeSource(const std::string& word) {
+    return parse<PpeSource>(word, ppeSourceWords, "PPE source (ppe.source)");
+}
+const char* toString(ViscosityTreatment v) {
+    return viscosityWords[static_cast<std::size_t>(v)];
+}
+std::vector<std::string> viscosityTreatmentNames() {
+    return words(viscosityWords);
+}
+ViscosityTreatment parseViscosityTreatment(const std::string& word) {
+    return parse<ViscosityTreatment>(word, viscosityWords, "viscosity treatment (viscosity)");
+}
+
+ParameterSchema FvpSettings::propertiesSchema() {
+    ParameterSchema s("constant/fvpProperties.yaml: the fluid's physics");
+    auto fluid = sub("fluid");
+    fluid->real("density").unit("kg/m^3").defaultValue(1000.0).positive().doc(
+        "fluid density rho_l (also used for wall, dummy and plate particles, METHOD §0)");
+    fluid->real("viscosity")
+        .unit("Pa s")
+        .defaultValue(1.0e-3)
+        .nonNegative()
+        .doc("dynamic viscosity mu (the paper's 1.0e-3 'm^2/s' is mu in Pa s, METHOD §13.1)");
+    s.dict("fluid", fluid).doc("the liquid");
+    s.vector("gravity").unit("m/s^2").defaultValue(Vector(0.0, -9.81)).doc("gravity g");
+    s.modelMap("motion", "prescribedMotion")
+        .doc("prescribed motion of boundary groups (particleGen group names, e.g. the plate)");
+    auto domain = sub("domain");
+    domain->vector("min").unit("m").doc("lower corner");
+    domain->vector("max").unit("m").doc("upper corner");
+    s.dict("domain", domain)
+        .doc("fluid leaving it stops the run, boundary particles leaving it are removed "
+             "(default: particleGen's domain stored in the state)");
+    return s;
+}
+
+ParameterSchema FvpSettings::schemesSchema() {
+    ParameterSchema s("system/fvpSchemes.yaml: the FVP discretisation");
+    s.model("kernel", Kernel::familyName()).defaultModel("fvpAsin").doc("weight function w(r)");
+    s.word("pressureGradient")
+        .options(gradientFormNames())
+        .defaultValue("pmin")
+        .doc("form of the pressure gradient (METHOD §3.1); div u uses diff");
+    s.word("gradientDensity")
+        .options(gradientDensityNames())
+        .defaultValue("pair")
+        .doc("density weight of the pressure gradient: 2/(rho_i+rho_j) or 1/rho_i");
+    s.word("laplacianNormalisation")
+        .options(laplacianNormalisationNames())
+        .defaultValue("paper")
+        .doc("kappa_L of the Laplacian, PPE and viscous terms (METHOD §3.3)");
+    s.word("wallSlip")
+        .options(wallSlipNames())
+        .defaultValue("noslip")
+        .doc("boundary particles in the viscous sum (METHOD §3.5)");
+    s.integer("nCorrectors")
+        .defaultValue(3)
+        .range(1, 100)
+        .doc("PISO iterations K_piso per step (METHOD §6.3)");
+    auto ppe = sub("ppe");
+    ppe->word("source")
+        .options(ppeSourceNames())
+        .defaultValue("div_proj")
+        .doc("source of the pressure Poisson equation (METHOD §4.2)");
+    ppe->real("gamma").defaultValue(0.01).positive().doc(
+        "relaxation gamma of the number-density term (pnd: 0.2-1, blend: 0.01-0.05)");
+    ppe->real("compressibility")
+        .unit("1/Pa")
+        .defaultValue(0.0)
+        .nonNegative()
+        .doc("alpha_c: adds alpha_c/dt^2 to the diagonal (0.45e-9 for water; needed for sealed "
+             "cavities, METHOD §4.1)");
+    ppe->boolean("clipNegative")
+        .defaultValue(true)
+        .doc("set negative pressures to 0 after the solve (METHOD §4.1)");
+    s.dict("ppe", ppe).doc("pressure Poisson equation");
+    auto surface = sub("freeSurface");
+    surface->real("beta").defaultValue(0.97).range(0.5, 1.0).doc(
+        "particle i is free surface if n_i < beta n0 (METHOD §5.1)");
+    surface->model("kernel", Kernel::familyName())
+        .doc("kernel of the number density used only for the detection (default: the scheme's "
+             "kernel; reOverDl 2.1 flags one row instead of two, METHOD §5.1)");
+    surface->real("neighbourRatio")
+        .defaultValue(0.0)
+        .range(0.0, 1.0)
+        .doc("secondary test: also |N_i| < ratio |N_0| (0.85, Tanaka & Masunaga 2010; 0: off)");
+    surface->real("centroidShift")
+        .defaultValue(0.0)
+        .nonNegative()
+        .doc("secondary test: also |sum r_ij w| / sum w > shift dl (0.2, Khayyer et al. 2009; 0: "
+             "off)");
+    s.dict("freeSurface", surface).doc("free-surface detection (Dirichlet p = 0)");
+    s.boolean("dummyPressure")
+        .defaultValue(false)
+        .doc("dummy particles take p_W + rho g.(r_D - r_W) from their nearest wall particle and "
+             "enter the pressure gradient, so that wall-adjacent fluid has a full stencil "
+             "(METHOD §5.3, PolyMPS)");
+    s.word("viscosity")
+        .options(viscosityTreatmentNames())
+        .defaultValue("implicit")
+        .doc("viscous term: implicit solve (METHOD §4.3), explicit, or none");
+    auto collision = sub("collision");
+    collision->boolean("enabled").defaultValue(true).doc("collision limiter (METHOD §12)");
+    collision->real("distance")
+        .defaultValue(0.5)
+        .range(0.0, 1.0)
+        .doc("pairs closer than distance * dl are pushed apart");
+    collision->real("restitution")
+        .defaultValue(0.2)
+        .range(0.0, 1.0)
+        .doc("restitution of the approach velocity");
+    s.dict("collision", collision).doc("collision limiter of close fluid pairs");
+    auto step = sub("timeStep");
+    step->real("courant")
+        .defaultValue(0.2)
+        .range(0.001, 1.0)
+        .doc("epsilon of eq. 21: max |u_ij . e_ij| dt / r_ij < epsilon");
+    step->integer("recoverySteps")
+        .defaultValue(20)
+        .min(1)
+        .doc("quiet steps (C(2 dt) < epsilon / 2) before dt is doubled back (METHOD §6.2)");
+    step->real("advection")
+        .defaultValue(0.0)
+        .nonNegative()
+        .doc("also max |u| dt < advection * dl (0.5 suggested; 0: off)");
+    s.dict("timeStep", step).doc("the CFL control (eq. 21); maxDeltaT is controlDict's");
+    return s;
+}
+
+ParameterSchema FvpSettings::solutionSchema() {
+    ParameterSchema s("system/fvpSolution.yaml: linear solvers");
+    s.model("pressure", LinearSolver::familyName())
+        .defaultModel("iccg")
+        .doc("solver of the pressure Poisson equation (METHOD §4.1)");
+    s.model("viscous", LinearSolver::familyName())
+        .defaultModel("iccg")
+        .doc("solver of the implicit viscous system (METHOD §4.3)");
+    return s;
+}
+
+FvpSettings FvpSettings::fromValues(ParameterValues properties, ParameterValues schemes,
+                                    ParameterValues solution) {
+    FvpSettings s;
+    s.density = properties.dict("fluid").real("density");
+    s.viscosity = properties.dict("fluid").real("viscosity");
+    s.gravity = properties.vector("gravity");
+    s.motions = properties.models("motion");
+    if (properties.isSet("domain")) {
+        const auto& d = properties.dict("domain");
+        for (const char* key : {"min", "max"})
+            if (!d.isSet(key))
+                throw d.error(
+                    key, fmt::format("the domain needs both min and max ('{}' is missing)", key));
+        s.hasDomain = true;
+        s.domainMin = properties.dict("domain").vector("min");
+        s.domainMax = properties.dict("domain").vector("max");
+        if (!(s.domainMin.array() < s.domainMax.array()).all())
+            throw properties.dict("domain").error("max", "the domain's max is not above its min");
+    }
+
+    s.kernel = schemes.model("kernel");
+    s.pressureGradient = parseGradientForm(schemes.word("pressureGradient"));
+    s.gradientDensity = parseGradientDensity(schemes.word("gradientDensity"));
+    s.laplacianNormalisation = parseLaplacianNormalisation(schemes.word("laplacianNormalisation"));
+    s.wallSlip = parseWallSlip(schemes.word("wallSlip"));
+    s.nCorrectors = schemes.integer("nCorrectors");
+    const auto& ppe = schemes.dict("ppe");
+    s.ppeSource = parsePpeSource(ppe.word("source"));
+    s.ppeGamma = ppe.real("gamma");
+    s.compressibility = ppe.real("compressibility");
+    s.clipNegative = ppe.boolean("clipNegative");
+    const auto& surface = schemes.dict("freeSurface");
+    s.beta = surface.real("beta");
+    if (surface.isSet("kernel")) {
+        s.hasSurfaceKernel = true;
+        s.surfaceKernel = surface.model("kernel");
+    }
+    s.neighbourRatio = surface.real("neighbourRatio");
+    s.centroidShift = surface.real("centroidShift");
+    s.dummyPressure = schemes.boolean("dummyPressure");
+    s.viscosityTreatment = parseViscosityTreatment(schemes.word("viscosity"));
+    const auto& collision = schemes.dict("collision");
+    s.collision = collision.boolean("enabled");
+    s.collisionDistance = collision.real("distance");
+    s.collisionRestitution = collision.real("restitution");
+    const auto& step = schemes.dict("timeStep");
+    s.courant = step.real("courant");
+    s.recoverySteps = step.integer("recoverySteps");
+    s.advectionLimit = step.real("advection");
+
+    s.pressureSolver = solution.model("pressure");
+    s.viscousSolver = solution.model("viscous");
+    s.properties = std::move(properties);
+    s.schemes = std::move(schemes);
+    s.solution = std::move(solution);
+    return s;
+}
+
+FvpSettings FvpSettings::read(const Case& c) {
+    auto optionalDictionary = [&](const std::string& file) {
+        return c.hasFile(file) ? c.dictionary(file) : Dictionary::fromString("{}", file, c.roots());
+    };
+    ParameterValues props = propertiesSchema().read(
+        c.dictionary("constant/fvpProperties.yaml", "the fluid's density, viscosity and gravity"));
+    ParameterValues schemes = schemesSchema().read(optionalDictionary("system/fvpSchemes.yaml"));
+    ParameterValues solution = solutionSchema().read(optionalDictionary("system/fvpSolution.yaml"));
+    return fromValues(std::move(props), std::move(schemes), std::move(solution));
+}
+
+} // namespace fvp

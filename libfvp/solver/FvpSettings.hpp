@@ -1,0 +1,118 @@
+// The settings of the FVP fluid, read from the three case dictionaries, each declared once:
+//
+//   constant/fvpProperties.yaml   the physics: fluid density and viscosity, gravity, the
+//                                 prescribed motion of boundary groups, the domain
+//   system/fvpSchemes.yaml        the discretisation: kernel, gradient form, Laplacian
+//                                 normalisation, PPE source, free-surface detection, PISO
+//                                 corrections, viscosity treatment, collision limiter, CFL
+//   system/fvpSolution.yaml       the linear solvers of the pressure and viscous systems
+//
+// Defaults are those of METHOD.md (the paper's where it is explicit): r_e = 3.1 dl, pmin pressure
+// gradient, lap_norm paper, div_proj PPE source, beta = 0.97, 3 PISO corrections, implicit
+// viscosity, collision limiter on (0.5 dl, restitution 0.2), CFL epsilon 0.2 with halving and
+// recovery after 20 quiet steps, ICCG to 1e-9 (pressure) and 1e-10 (viscous).
+//
+// constant/fvpProperties.yaml
+//     fluid:   { density: 1000, viscosity: 1.0e-3 }     # kg/m^3, Pa s
+//     gravity: [0, -9.81]                               # m/s^2
+//     motion:                                           # boundary groups that move
+//       plate: { type: translate, translate: { startTime: 0, velocity: [0, 2] } }
+//     domain:  { min: [-0.01, -0.01], max: [0.27, 0.26] }   # optional (default: the state's)
+//
+// system/fvpSchemes.yaml (every entry optional)
+//     kernel: { type: fvpAsin, fvpAsin: { reOverDl: 3.1 } }
+//     pressureGradient: pmin          # pmin | diff | paper_literal | corrected     (METHOD §3.1)
+//     gradientDensity: pair           # pair | own
+//     laplacianNormalisation: paper   # paper | lattice                             (METHOD §3.3)
+//     wallSlip: noslip                # noslip | freeslip                           (METHOD §3.5)
+//     nCorrectors: 3                  # PISO iterations K_piso                      (METHOD §6.3)
+//     ppe: { source: div_proj, gamma: 0.01, compressibility: 0, clipNegative: true }  (§4.1-4.2)
+//     freeSurface: { beta: 0.97, neighbourRatio: 0, centroidShift: 0 }   (METHOD §5.1)
+//       # kernel: { type: fvpAsin, fvpAsin: { reOverDl: 2.1 } }   (own n_i for detection only)
+//     dummyPressure: false            # hydrostatic dummy pressure in grad p         (METHOD §5.3)
+//     viscosity: implicit             # implicit | explicit | none                  (METHOD §4.3)
+//     collision: { enabled: true, distance: 0.5, restitution: 0.2 }               (METHOD §12)
+//     timeStep: { courant: 0.2, recoverySteps: 20, advection: 0 }                 (METHOD §6.2)
+//
+// system/fvpSolution.yaml
+//     pressure: { type: iccg, iccg: { tolerance: 1e-9, maxIterations: 2000 } }
+//     viscous:  { type: iccg, iccg: { tolerance: 1e-10 } }
+#pragma once
+
+#include "libcore/config/Parameters.hpp"
+#include "libcore/util/Types.hpp"
+#include "libfvp/operators/OperatorOptions.hpp"
+
+#include <string>
+#include <vector>
+
+namespace fvp {
+
+class Case;
+
+/// `ppe.source` (METHOD §4.2).
+enum class PpeSource { DivPaper, DivProj, Pnd, Blend, Hs, HsEcs };
+/// `viscosity` (METHOD §4.3).
+enum class ViscosityTreatment { Implicit, Explicit, None };
+
+const char* toString(PpeSource s);
+std::vector<std::string> ppeSourceNames();
+PpeSource parsePpeSource(const std::string& word);
+const char* toString(ViscosityTreatment v);
+std::vector<std::string> viscosityTreatmentNames();
+ViscosityTreatment parseViscosityTreatment(const std::string& word);
+
+struct FvpSettings {
+    // constant/fvpProperties.yaml
+    double density = 1000.0;   ///< rho_l, kg/m^3
+    double viscosity = 1.0e-3; ///< mu, Pa s
+    Vector gravity = Vector(0.0, -9.81);
+    std::vector<ModelChoice> motions; ///< instanceName = group name
+    bool hasDomain = false;
+    Vector domainMin = Vector::Zero(), domainMax = Vector::Zero();
+
+    // system/fvpSchemes.yaml
+    ModelChoice kernel;
+    GradientForm pressureGradient = GradientForm::Pmin;
+    GradientDensity gradientDensity = GradientDensity::Pair;
+    LaplacianNormalisation laplacianNormalisation = LaplacianNormalisation::Paper;
+    WallSlip wallSlip = WallSlip::NoSlip;
+    long nCorrectors = 3;
+    PpeSource ppeSource = PpeSource::DivProj;
+    double ppeGamma = 0.01;     ///< gamma of pnd / blend, 1
+    double compressibility = 0; ///< alpha_c, 1/Pa
+    bool clipNegative = true;
+    bool dummyPressure = false;    ///< dummy particles carry p_W + rho g.(r_D - r_W) in grad p
+    double beta = 0.97;            ///< free surface: n_i < beta n0
+    bool hasSurfaceKernel = false; ///< a separate kernel for the surface number density
+    ModelChoice surfaceKernel;
+    double neighbourRatio = 0; ///< secondary test |N_i| < ratio |N_0| (0: off)
+    double centroidShift = 0;  ///< secondary test |sum r_ij w| / sum w > shift dl (0: off)
+    ViscosityTreatment viscosityTreatment = ViscosityTreatment::Implicit;
+    bool collision = true;
+    double collisionDistance = 0.5; ///< / dl
+    double collisionRestitution = 0.2;
+    double courant = 0.2; ///< epsilon of eq. 21
+    long recoverySteps = 20;
+    double advectionLimit = 0; ///< max |u| dt / dl (0: off)
+
+    // system/fvpSolution.yaml
+    ModelChoice pressureSolver;
+    ModelChoice viscousSolver;
+
+    // Sources, for located errors and the start-up print.
+    ParameterValues properties, schemes, solution;
+
+    static ParameterSchema propertiesSchema();
+    static ParameterSchema schemesSchema();
+    static ParameterSchema solutionSchema();
+
+    /// Read and validate the three dictionaries of `runCase` (fvpSchemes and fvpSolution may be
+    /// absent: every entry has a default).
+    static FvpSettings read(const Case& runCase);
+    /// From already-validated values (tests, the coupling).
+    static FvpSettings fromValues(ParameterValues properties, ParameterValues schemes,
+                                  ParameterValues solution);
+};
+
+} // namespace fvp

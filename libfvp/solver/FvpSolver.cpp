@@ -1,0 +1,91 @@
+#include "libfvp/solver/FvpSolver.hpp"
+
+#include "libcore/driver/Case.hpp"
+#include "libcore/io/StateFile.hpp"
+#include "libcore/time/Time.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <ostream>
+
+namespace fvp {
+
+FvpSolver::FvpSolver(const ModelChoice&, RunContext& context)
+    : SolverModule(context), settings_(FvpSettings::read(context.runCase)) {}
+
+void FvpSolver::readState(const StateReader& state) {
+    const Time& time = context().time;
+    system_ = std::make_unique<FvpSystem>(settings_, readFluidState(state), time.maxDeltaT(),
+                                          &context().timers);
+    system_->readState(state, time.deltaTSetting());
+}
+
+void FvpSolver::writeState(StateWriter& state) const {
+    system().writeState(state);
+}
+
+double FvpSolver::maxDeltaT() const {
+    return system().maxDeltaT(context().time.value());
+}
+
+void FvpSolver::solve(double t, double dt) {
+    system().advance(t, dt, context().time.timeIndex() + 1);
+}
+
+const ParticleSet& FvpSolver::particles() const {
+    return system_ ? system_->particles() : empty_;
+}
+
+std::string formatStepReport(const FvpStepReport& r) {
+    std::string ppe;
+    for (std::size_t k = 0; k < r.pressureIterations.size(); ++k)
+        ppe += fmt::format("{}{}", k ? "/" : "", r.pressureIterations[k]);
+    const double res = r.pressureResiduals.empty() ? 0.0
+                                                   : *std::max_element(r.pressureResiduals.begin(),
+                                                                       r.pressureResiduals.end());
+    return fmt::format("Co {:.3f} (next: {}), PPE {} unknowns, iters {} res {:.1e}, visc iters "
+                       "{}, surface {}, |u|max {:.3g} m/s at ({:.4g}, {:.4g}){}",
+                       r.courant, r.limitedBy, r.unknowns, ppe, res, r.viscousIterations,
+                       r.surfaceParticles, r.maxSpeed, r.maxSpeedAt.x(), r.maxSpeedAt.y(),
+                       r.collisions ? fmt::format(", collisions {}", r.collisions) : "");
+}
+
+std::string FvpSolver::stepSummary() const {
+    return formatStepReport(system().lastStep());
+}
+
+void FvpSolver::printSetup(std::ostream& os) const {
+    os << "\nfvpFlow: constant/fvpProperties.yaml (effective values):\n";
+    settings_.properties.print(os);
+    os << "\nsystem/fvpSchemes.yaml (effective values):\n";
+    settings_.schemes.print(os);
+    os << "\nsystem/fvpSolution.yaml (effective values):\n";
+    settings_.solution.print(os);
+    os << "\nFVP setup (modules: fluid; no bodies, no DEM):\n";
+    system().printSetup(os);
+    os << "\n";
+}
+
+double FvpSolver::workPerStep() const {
+    return static_cast<double>(system().size());
+}
+
+const FluidConstants& FvpSolver::fluidConstants() const {
+    return system().constants();
+}
+
+const std::vector<std::string>& FvpSolver::groupNames() const {
+    return system().groups();
+}
+
+std::span<const BoundaryForce> FvpSolver::boundaryForces() const {
+    return system().boundaryForces();
+}
+
+FvpSystem& FvpSolver::system() const {
+    FVP_CHECK(system_, InternalError("fvpFlow: the FVP system is used before readState()"));
+    return *system_;
+}
+
+} // namespace fvp

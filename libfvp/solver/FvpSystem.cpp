@@ -1,0 +1,870 @@
+#include "libfvp/solver/FvpSystem.hpp"
+
+#include "libcore/error/Error.hpp"
+#include "libcore/io/StateFile.hpp"
+#include "libcore/motion/PrescribedMotion.hpp"
+#include "libcore/util/OpenMP.hpp"
+#include "libcore/util/Strings.hpp"
+#include "libcore/util/Timers.hpp"
+#include "libfvp/particles/ParticleType.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <ostream>
+
+namespace fvp {
+
+namespace {
+
+inline std::size_t at(Label i) {
+    return static_cast<std::size_t>(i);
+}
+
+constexpr const char* prefix = "particles";
+
+std::optional<Timers::Scope> timed(Timers* timers, const char* name) {
+    if (!timers)
+        return std::nullopt;
+    return std::optional<Timers::Scope>(std::in_place, *timers, timers->slot(name));
+}
+
+std::vector<std::string> splitLines(const std::string& s) {
+    std::vector<std::string> out;
+    std::size_t start = 0;
+    while (start <= s.size() && !s.empty()) {
+        const std::size_t end = s.find('\n', start);
+        out.push_back(s.substr(start, end == std::string::npos ? std::string::npos : end - start));
+        if (end == std::string::npos)
+            break;
+        start = end + 1;
+    }
+    return out;
+}
+
+bool isPrescribedType(std::int32_t t) {
+    return t >= 0 && t < numParticleTypes && traits(static_cast<ParticleType>(t)).prescribedMotion;
+}
+
+} // namespace
+
+struct FvpSystem::Fields {
+    std::vector<Vector>& position;
+    std::vector<Vector>& velocity;
+    std::vector<double>& pressure;
+    std::vector<std::int32_t>& type;
+    std::vector<std::int32_t>& group;
+    std::vector<std::int64_t>& bodyId;
+    std::vector<double>& numberDensity;
+    std::vector<std::int32_t>& freeSurface;
+    std::vector<double>& pressureGuess;
+
+    static Fields add(ParticleSet& p) {
+        const FieldFlags output{true, true};
+        const FieldFlags restartOnly{true, false};
+        return Fields{
+            p.add<Vector>(field::position, "m", output, "position r"),
+            p.add<Vector>(field::velocity, "m/s", output, "velocity u"),
+            p.add<double>(field::pressure, "Pa", output, "pressure p"),
+            p.add<std::int32_t>(field::type, "-", output, "particle type code"),
+            p.add<std::int32_t>(fvpField::group, "-", output, "boundary group, -1 for none", -1),
+            p.add<std::int64_t>(field::bodyId, "-", output, "owning body, -1 for none", -1),
+            p.add<double>(fvpField::numberDensity, "", output, "number density n_i"),
+            p.add<std::int32_t>(fvpField::freeSurface, "-", output, "1 on the free surface"),
+            p.add<double>("pressureGuess", "Pa", restartOnly,
+                          "unclipped pressure: initial guess of the next solve"),
+        };
+    }
+};
+
+FluidState readFluidState(const StateReader& state) {
+    FluidState s;
+    if (!state.has(std::string(prefix) + "@count"))
+        throw IoError(fmt::format("the state file holds no fluid particle set '{}'", prefix),
+                      state.file().string(),
+                      "build the initial particles with particleGen (fluidBlock, tank, plate "
+                      "generators); the layout is in libfvp/preprocessing/InitialParticles.hpp");
+    state.getParticles(prefix, s.particles);
+    for (const auto& [name, type] :
+         {std::pair{field::position, FieldType::Vec}, std::pair{field::type, FieldType::Int32}}) {
+        if (!s.particles.has(name))
+            throw IoError(fmt::format("particle field '{}' is missing from the state file", name),
+                          state.file().string(),
+                          "write position (vector, m) and type (int32) for every particle");
+        if (s.particles.field(name).info.type != type)
+            throw IoError(fmt::format("particle field '{}' is stored as {}, expected {}", name,
+                                      toString(s.particles.field(name).info.type), toString(type)),
+                          state.file().string(),
+                          "see the layout in libfvp/preprocessing/InitialParticles.hpp");
+    }
+    if (!state.has("particles.spacing"))
+        throw IoError("the state file has no particle spacing 'particles.spacing'",
+                      state.file().string(), "write the initial particles with particleGen");
+    s.spacing = state.getReal("particles.spacing");
+    if (state.has("particles.groups"))
+        s.groups = splitLines(state.getString("particles.groups"));
+    if (state.has("particles.domain.min") && state.has("particles.domain.max")) {
+        const auto lo = state.getReals("particles.domain.min");
+        const auto hi = state.getReals("particles.domain.max");
+        if (lo.size() == dim && hi.size() == dim) {
+            s.hasDomain = true;
+            s.domainMin = Vector(lo[0], lo[1]);
+            s.domainMax = Vector(hi[0], hi[1]);
+        }
+    }
+    return s;
+}
+
+FvpSystem::FvpSystem(FvpSettings settings, FluidState fluid, double maxDeltaT, Timers* timers)
+    : settings_(std::move(settings)), particles_(std::move(fluid.particles)),
+      groups_(std::move(fluid.groups)), f_(std::make_unique<Fields>(Fields::add(particles_))),
+      maxDeltaT_(maxDeltaT), timers_(timers) {
+    if (!(fluid.spacing > 0.0))
+        throw IoError(
+            fmt::format("the particle spacing {} m of the state is not positive", fluid.spacing),
+            "particles.spacing", "regenerate the case with particleGen");
+    kernel_ = KernelFactory::instance().create(settings_.kernel, fluid.spacing);
+    if (settings_.hasSurfaceKernel) {
+        surfaceKernel_ = KernelFactory::instance().create(settings_.surfaceKernel, fluid.spacing);
+        if (surfaceKernel_->cutoff() > kernel_->cutoff())
+            throw settings_.schemes.dict("freeSurface")
+                .error("kernel", "the free-surface kernel reaches further than the scheme's kernel",
+                       "use a reOverDl at most the scheme kernel's");
+    }
+    coeffs_ = operatorCoefficients(*kernel_, settings_.laplacianNormalisation);
+    constants_.spacing = fluid.spacing;
+    constants_.cutoff = kernel_->cutoff();
+    constants_.n0 = kernel_->n0();
+    constants_.density = settings_.density;
+    constants_.viscosity = settings_.viscosity;
+    constants_.gravity = settings_.gravity;
+    constants_.particleVolume = kernel_->controlVolume().volume;
+    pressureSolver_ = LinearSolverFactory::instance().create(settings_.pressureSolver);
+    viscousSolver_ = LinearSolverFactory::instance().create(settings_.viscousSolver);
+    hasDomain_ = settings_.hasDomain || fluid.hasDomain;
+    domainMin_ = settings_.hasDomain ? settings_.domainMin : fluid.domainMin;
+    domainMax_ = settings_.hasDomain ? settings_.domainMax : fluid.domainMax;
+    controllerDt_ = maxDeltaT_;
+
+    const std::size_t n = at(particles_.size());
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::int32_t t = f_->type[i];
+        if (t < 0 || t >= numParticleTypes)
+            throw IoError(fmt::format("particle {} has the unknown type code {}", i, t),
+                          "particles/type",
+                          fmt::format("valid codes 0..{}: {}", numParticleTypes - 1,
+                                      join(particleTypeNames())));
+        if (f_->group[i] >= static_cast<std::int32_t>(groups_.size()))
+            throw IoError(fmt::format("particle {} is in group {}, but the state names only {} "
+                                      "groups",
+                                      i, f_->group[i], groups_.size()),
+                          "particles/group", "regenerate the case with particleGen");
+    }
+    setUpGroups();
+    rho_.assign(n, settings_.density);
+    mu_.assign(n, settings_.viscosity);
+    forces_.assign(groups_.size(), BoundaryForce{});
+}
+
+FvpSystem::~FvpSystem() = default;
+
+void FvpSystem::setUpGroups() {
+    motion_.clear();
+    motion_.resize(groups_.size());
+    for (const ModelChoice& m : settings_.motions) {
+        const auto it = std::find(groups_.begin(), groups_.end(), m.instanceName);
+        if (it == groups_.end())
+            throw settings_.properties.error(
+                "motion",
+                fmt::format("motion '{}' names no boundary group of the case.{}", m.instanceName,
+                            didYouMean(m.instanceName, groups_)),
+                groups_.empty() ? "the case has no boundary groups"
+                                : fmt::format("groups: {}", join(groups_)));
+        motion_[at(it - groups_.begin())] = PrescribedMotion::Factory::instance().create(m);
+    }
+}
+
+void FvpSystem::readState(const StateReader& state, double initialDeltaT) {
+    controllerDt_ = std::min(initialDeltaT, maxDeltaT_);
+    quietSteps_ = 0;
+    if (state.has("fvp.timeStep.deltaT")) {
+        controllerDt_ = state.getReal("fvp.timeStep.deltaT");
+        quietSteps_ = static_cast<long>(state.getInt("fvp.timeStep.quietSteps"));
+        limitedBy_ = state.getString("fvp.timeStep.limitedBy");
+    } else {
+        // First start: the CFL of the initial velocities.
+        buildNeighbours(f_->position);
+        const double rate = courantRate();
+        while (rate * controllerDt_ >= settings_.courant)
+            controllerDt_ *= 0.5;
+    }
+}
+
+void FvpSystem::writeState(StateWriter& state) const {
+    state.putParticles(prefix, particles_);
+    state.put("particles.spacing", constants_.spacing);
+    state.put("particles.groups", join(groups_, "\n"));
+    if (hasDomain_) {
+        const double lo[] = {domainMin_.x(), domainMin_.y()};
+        const double hi[] = {domainMax_.x(), domainMax_.y()};
+        state.put("particles.domain.min", std::span<const double>(lo));
+        state.put("particles.domain.max", std::span<const double>(hi));
+    }
+    state.put("fvp.timeStep.deltaT", controllerDt_);
+    state.put("fvp.timeStep.quietSteps", static_cast<std::int64_t>(quietSteps_));
+    state.put("fvp.timeStep.limitedBy", limitedBy_);
+}
+
+double FvpSystem::maxDeltaT(double t) const {
+    double dt = controllerDt_;
+    for (const auto& m : motion_)
+        if (m) {
+            const double next = m->nextEvent(t);
+            if (next < great && next > t)
+                dt = std::min(dt, next - t);
+        }
+    return dt;
+}
+
+bool FvpSystem::moves(Label i) const {
+    const std::int32_t t = f_->type[at(i)];
+    return t == static_cast<std::int32_t>(ParticleType::Fluid) ||
+           t == static_cast<std::int32_t>(ParticleType::Solid);
+}
+
+void FvpSystem::moveBoundaries(double t, double dt) {
+    const std::size_t n = at(particles_.size());
+    const double inactive = static_cast<double>(ParticleType::Inactive);
+    (void)inactive;
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::int32_t g = f_->group[i];
+        if (!isPrescribedType(f_->type[i]))
+            continue;
+        const PrescribedMotion* m = g >= 0 ? motion_[at(g)].get() : nullptr;
+        if (!m) {
+            f_->velocity[i] = Vector::Zero();
+            continue;
+        }
+        // Evaluated a hair after the step's start so that an event at t counts as passed.
+        const double eps = 1e-9 * dt;
+        if (!m->present(t + dt - eps)) {
+            f_->type[i] = static_cast<std::int32_t>(ParticleType::Inactive);
+            f_->velocity[i] = Vector::Zero();
+            continue;
+        }
+        const Vector step = m->displacement(t + dt) - m->displacement(t);
+        f_->position[i] += step;
+        f_->velocity[i] = step / dt;
+        if (hasDomain_ && !((f_->position[i].array() >= domainMin_.array()).all() &&
+                            (f_->position[i].array() <= domainMax_.array()).all())) {
+            f_->type[i] = static_cast<std::int32_t>(ParticleType::Inactive);
+            f_->velocity[i] = Vector::Zero();
+        }
+    }
+}
+
+void FvpSystem::buildNeighbours(std::span<const Vector> x) {
+    auto scope = timed(timers_, "neighbours");
+    const std::size_t n = x.size();
+    active_.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+        active_[i] = f_->type[i] != static_cast<std::int32_t>(ParticleType::Inactive) ? 1 : 0;
+    cells_.build(x, kernel_->cutoff());
+    neighbours_.build(cells_, x, kernel_->cutoff(), active_);
+    w_.resize(at(neighbours_.totalPairs()));
+    ops::pairWeights(*kernel_, neighbours_, w_);
+}
+
+void FvpSystem::detectSurface() {
+    const Stencil st(neighbours_, w_, f_->type);
+    const std::size_t n = at(particles_.size());
+    n_.resize(n);
+    ops::numberDensity(st, n_);
+    std::vector<double> nSurface;
+    double n0s = kernel_->n0();
+    Label latticeNeighbours = kernel_->lattice().neighbours;
+    std::span<const double> nDetect = n_;
+    if (surfaceKernel_) {
+        nSurface.assign(n, 0.0);
+        const auto offsets = neighbours_.offsets();
+        const auto dist = neighbours_.distances();
+        const auto idx = neighbours_.indices();
+        const bool fvpParallel = useThreads(static_cast<long>(n));
+        FVP_OMP_PARALLEL_FOR
+        for (std::size_t i = 0; i < n; ++i) {
+            double s = 0.0;
+            if (enters(Sum::NumberDensity, f_->type[i]))
+                for (Label q = offsets[i]; q < offsets[i + 1]; ++q)
+                    if (enters(Sum::NumberDensity, f_->type[at(idx[at(q)])]))
+                        s += surfaceKernel_->weight(dist[at(q)]);
+            nSurface[i] = s;
+        }
+        nDetect = nSurface;
+        n0s = surfaceKernel_->n0();
+        latticeNeighbours = surfaceKernel_->lattice().neighbours;
+    }
+    const double reS = surfaceKernel_ ? surfaceKernel_->cutoff() : kernel_->cutoff();
+    surface_.resize(n);
+    const auto offsets = neighbours_.offsets();
+    const auto idx = neighbours_.indices();
+    const auto dist = neighbours_.distances();
+    const auto sep = neighbours_.separations();
+    const double dl = constants_.spacing;
+    const bool fvpParallel = useThreads(static_cast<long>(n));
+    FVP_OMP_PARALLEL_FOR
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::int32_t t = f_->type[i];
+        if (!enters(Sum::Pressure, t)) {
+            surface_[i] = 0;
+            continue;
+        }
+        bool flagged = nDetect[i] < settings_.beta * n0s;
+        if (flagged && settings_.neighbourRatio > 0) {
+            Label count = 0;
+            for (Label q = offsets[i]; q < offsets[i + 1]; ++q)
+                count += dist[at(q)] < reS ? 1 : 0;
+            flagged = static_cast<double>(count) <
+                      settings_.neighbourRatio * static_cast<double>(latticeNeighbours);
+        }
+        if (flagged && settings_.centroidShift > 0) {
+            Vector m = Vector::Zero();
+            double sw = 0.0;
+            for (Label q = offsets[i]; q < offsets[i + 1]; ++q) {
+                if (!enters(Sum::NumberDensity, f_->type[at(idx[at(q)])]))
+                    continue;
+                const double wq = w_[at(q)];
+                m += wq * sep[at(q)];
+                sw += wq;
+            }
+            flagged = sw <= 0.0 || m.norm() / sw > settings_.centroidShift * dl;
+        }
+        surface_[i] = flagged ? 1 : 0;
+    }
+    Label count = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        count += surface_[i];
+    report_.surfaceParticles = count;
+}
+
+void FvpSystem::provisionalVelocity(double dt, std::span<const Vector> uStar) {
+    const std::size_t n = at(particles_.size());
+    uTilde_.resize(n);
+    visc_.assign(n, Vector::Zero());
+    const Stencil st(neighbours_, w_, f_->type);
+    if (settings_.viscosityTreatment != ViscosityTreatment::None && settings_.viscosity > 0.0)
+        ops::viscousTerm(st, coeffs_, settings_.wallSlip, mu_, uStar, visc_);
+    for (std::size_t i = 0; i < n; ++i)
+        uTilde_[i] = moves(static_cast<Label>(i))
+                         ? Vector(uStart_[i] + dt * settings_.gravity + (dt / rho_[i]) * visc_[i])
+                         : f_->velocity[i];
+}
+
+void FvpSystem::ppeSource(double dt, long corrector) {
+    const std::size_t n = at(particles_.size());
+    const Stencil st(neighbours_, w_, f_->type);
+    source_.assign(n, 0.0);
+    const double n0 = kernel_->n0();
+    const PpeSource kind = settings_.ppeSource;
+    // Number density on other positions, over the current pairs (PND and blend sources).
+    auto densityOn = [&](std::span<const Vector> x, std::vector<double>& out) {
+        out.assign(n, 0.0);
+        const auto offsets = neighbours_.offsets();
+        const auto idx = neighbours_.indices();
+        const bool fvpParallel = useThreads(static_cast<long>(n));
+        FVP_OMP_PARALLEL_FOR
+        for (std::size_t i = 0; i < n; ++i) {
+            double s = 0.0;
+            if (enters(Sum::NumberDensity, f_->type[i]))
+                for (Label q = offsets[i]; q < offsets[i + 1]; ++q) {
+                    const std::size_t j = at(idx[at(q)]);
+                    if (enters(Sum::NumberDensity, f_->type[j]))
+                        s += kernel_->weight((x[j] - x[i]).norm());
+                }
+            out[i] = s;
+        }
+    };
+    switch (kind) {
+    case PpeSource::DivPaper: {
+        std::vector<Vector> u(uStart_);
+        for (std::size_t i = 0; i < n; ++i)
+            if (!moves(static_cast<Label>(i)))
+                u[i] = f_->velocity[i];
+        ops::divergence(st, coeffs_, u, source_);
+        for (double& s : source_)
+            s /= dt;
+        break;
+    }
+    case PpeSource::DivProj:
+    case PpeSource::Blend: {
+        ops::divergence(st, coeffs_, uTilde_, source_);
+        for (double& s : source_)
+            s /= dt;
+        if (kind == PpeSource::Blend) {
+            if (corrector == 0)
+                densityOn(xStart_, nStart_);
+            for (std::size_t i = 0; i < n; ++i)
+                source_[i] -= settings_.ppeGamma / (dt * dt) * (nStart_[i] - n0) / n0;
+        }
+        break;
+    }
+    case PpeSource::Pnd: {
+        if (corrector == 0) {
+            std::vector<Vector> x(xStart_);
+            for (std::size_t i = 0; i < n; ++i)
+                x[i] = moves(static_cast<Label>(i)) ? Vector(xStart_[i] + dt * uTilde_[i])
+                                                    : f_->position[i];
+            densityOn(x, nStart_); // n~ on r~, fixed during PISO
+        }
+        for (std::size_t i = 0; i < n; ++i)
+            source_[i] = -settings_.ppeGamma / (dt * dt) * (nStart_[i] - n0) / n0;
+        break;
+    }
+    case PpeSource::Hs:
+    case PpeSource::HsEcs: {
+        std::vector<double> rate(n);
+        ops::numberDensityRate(st, *kernel_, coeffs_, uTilde_, rate);
+        if (kind == PpeSource::HsEcs && corrector == 0)
+            densityOn(xStart_, nStart_);
+        for (std::size_t i = 0; i < n; ++i) {
+            double r = rate[i];
+            if (kind == PpeSource::HsEcs) {
+                const double eps = (nStart_[i] - n0) / n0;
+                r += std::abs(eps) * rate[i] + std::abs(rate[i]) * eps;
+            }
+            source_[i] = -r / (n0 * dt);
+        }
+        break;
+    }
+    }
+}
+
+NumericalError FvpSystem::solverError(const char* system, const LinearSolveReport& r, double t,
+                                      long stepIndex, long corrector) const {
+    return NumericalError(
+        fmt::format("the {} system did not converge: relative residual {:.3e} after {} "
+                    "iterations (tolerance {:.1e}) in PISO corrector {}",
+                    system, r.residual, r.iterations,
+                    std::string(system) == "pressure" ? pressureSolver_->tolerance()
+                                                      : viscousSolver_->tolerance(),
+                    corrector + 1),
+        fmt::format("{} solver '{}'", system,
+                    std::string(system) == "pressure" ? pressureSolver_->name()
+                                                      : viscousSolver_->name()),
+        stepIndex, t,
+        "raise maxIterations in system/fvpSolution.yaml, reduce deltaT, or enable "
+        "ppe.compressibility (a fluid region without free surface makes the PPE singular)");
+}
+
+void FvpSystem::solvePressure(double dt, double t, long stepIndex, long corrector) {
+    const std::size_t n = at(particles_.size());
+    const Stencil st(neighbours_, w_, f_->type);
+    {
+        auto scope = timed(timers_, "assembly");
+        a_.resize(w_.size());
+        ops::ppeCoefficients(st, coeffs_, rho_, a_);
+        unknown_.resize(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::int32_t ty = f_->type[i];
+            unknown_[i] = (ty >= 0 && ty < numParticleTypes &&
+                           traits(static_cast<ParticleType>(ty)).ppeUnknown && !surface_[i])
+                              ? 1
+                              : 0;
+        }
+        pressureMap_.build(unknown_);
+        diag_.assign(n, settings_.compressibility / (dt * dt));
+        assembleSymmetric(neighbours_, pressureMap_, a_, diag_, A_);
+        const int m = pressureMap_.size();
+        b_.resize(m);
+        x_.resize(m);
+        for (int k = 0; k < m; ++k) {
+            const std::size_t i = at(pressureMap_.particle(k));
+            b_[k] = -source_[i];
+            x_[k] = f_->pressureGuess[i];
+        }
+    }
+    report_.unknowns = pressureMap_.size();
+    LinearSolveReport r;
+    {
+        auto scope = timed(timers_, "pressure solve");
+        pressureSolver_->setMatrix(A_);
+        r = pressureSolver_->solve(b_, x_);
+    }
+    report_.pressureIterations.push_back(r.iterations);
+    report_.pressureResiduals.push_back(r.residual);
+    if (!r.converged || !std::isfinite(r.residual))
+        throw solverError("pressure", r, t, stepIndex, corrector);
+    for (std::size_t i = 0; i < n; ++i) {
+        f_->pressureGuess[i] = 0.0;
+        f_->pressure[i] = 0.0;
+    }
+    for (int k = 0; k < pressureMap_.size(); ++k) {
+        const std::size_t i = at(pressureMap_.particle(k));
+        f_->pressureGuess[i] = x_[k];
+        f_->pressure[i] = settings_.clipNegative ? std::max(x_[k], 0.0) : x_[k];
+    }
+}
+
+void FvpSystem::solveVelocity(double dt, double t, long stepIndex) {
+    const std::size_t n = at(particles_.size());
+    const Stencil st(neighbours_, w_, f_->type);
+    accel_.resize(n);
+    {
+        auto scope = timed(timers_, "assembly");
+        if (settings_.dummyPressure) {
+            extrapolateDummyPressure();
+            const Stencil full(neighbours_, w_, gradientTypes_);
+            ops::pressureAcceleration(full, coeffs_, settings_.pressureGradient,
+                                      settings_.gradientDensity, gradientPressure_, rho_, accel_);
+        } else {
+            ops::pressureAcceleration(st, coeffs_, settings_.pressureGradient,
+                                      settings_.gradientDensity, f_->pressure, rho_, accel_);
+        }
+    }
+    const bool viscous = settings_.viscosity > 0.0;
+    if (settings_.viscosityTreatment != ViscosityTreatment::Implicit || !viscous) {
+        // Explicit (or no) viscosity: the viscous term of u~ is already in visc_.
+        const bool explicitVisc =
+            settings_.viscosityTreatment == ViscosityTreatment::Explicit && viscous;
+        for (std::size_t i = 0; i < n; ++i)
+            if (moves(static_cast<Label>(i)))
+                uStar_[i] = uStart_[i] +
+                            dt * (accel_[i] + settings_.gravity +
+                                  (explicitVisc ? Vector(visc_[i] / rho_[i]) : Vector::Zero()));
+        return;
+    }
+    {
+        auto scope = timed(timers_, "assembly");
+        c_.resize(w_.size());
+        ops::viscousCoefficients(st, coeffs_, settings_.wallSlip, mu_, c_);
+        unknown_.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+            unknown_[i] = moves(static_cast<Label>(i)) &&
+                                  f_->type[i] != static_cast<std::int32_t>(ParticleType::Inactive)
+                              ? 1
+                              : 0;
+        velocityMap_.build(unknown_);
+        diag_.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+            diag_[i] = rho_[i] / dt;
+        assembleSymmetric(neighbours_, velocityMap_, c_, diag_, M_);
+        viscousSolver_->setMatrix(M_);
+    }
+    const int m = velocityMap_.size();
+    const auto offsets = neighbours_.offsets();
+    const auto idx = neighbours_.indices();
+    rhs_.resize(m);
+    sol_.resize(m);
+    report_.viscousIterations = 0;
+    for (int d = 0; d < dim; ++d) {
+        {
+            auto scope = timed(timers_, "assembly");
+            for (int k = 0; k < m; ++k) {
+                const std::size_t i = at(velocityMap_.particle(k));
+                double r =
+                    rho_[i] / dt * uStart_[i][d] + rho_[i] * (accel_[i][d] + settings_.gravity[d]);
+                // Dirichlet neighbours (prescribed velocities) move to the right-hand side.
+                for (Label q = offsets[i]; q < offsets[i + 1]; ++q) {
+                    const std::size_t j = at(idx[at(q)]);
+                    if (velocityMap_.index(static_cast<Label>(j)) < 0 && c_[at(q)] != 0.0)
+                        r += c_[at(q)] * f_->velocity[j][d];
+                }
+                rhs_[k] = r;
+                sol_[k] = uStar_[i][d];
+            }
+        }
+        LinearSolveReport r;
+        {
+            auto scope = timed(timers_, "viscous solve");
+            r = viscousSolver_->solve(rhs_, sol_);
+        }
+        report_.viscousIterations += r.iterations;
+        report_.viscousResidual = std::max(report_.viscousResidual, r.residual);
+        if (!r.converged || !std::isfinite(r.residual))
+            throw solverError("viscous", r, t, stepIndex,
+                              static_cast<long>(report_.pressureIterations.size()) - 1);
+        for (int k = 0; k < m; ++k)
+            uStar_[at(velocityMap_.particle(k))][d] = sol_[k];
+    }
+}
+
+void FvpSystem::extrapolateDummyPressure() {
+    // METHOD §5.3 option [lit: PolyMPS]: a dummy particle takes the pressure of its nearest
+    // wall (or plate) particle plus the hydrostatic difference, p_D = p_W + rho g.(r_D - r_W),
+    // and enters the pressure gradient as a wall particle would (not the PPE or div u).
+    const std::size_t n = at(particles_.size());
+    gradientPressure_.assign(f_->pressure.begin(), f_->pressure.end());
+    gradientTypes_.assign(f_->type.begin(), f_->type.end());
+    const auto offsets = neighbours_.offsets();
+    const auto idx = neighbours_.indices();
+    const auto dist = neighbours_.distances();
+    const auto sep = neighbours_.separations();
+    const std::int32_t dummy = static_cast<std::int32_t>(ParticleType::Dummy);
+    const std::int32_t wall = static_cast<std::int32_t>(ParticleType::Wall);
+    const std::int32_t plate = static_cast<std::int32_t>(ParticleType::Plate);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (f_->type[i] != dummy)
+            continue;
+        double best = great;
+        Label nearest = -1;
+        for (Label q = offsets[i]; q < offsets[i + 1]; ++q) {
+            const std::int32_t tj = f_->type[at(idx[at(q)])];
+            if ((tj == wall || tj == plate) && dist[at(q)] < best) {
+                best = dist[at(q)];
+                nearest = q;
+            }
+        }
+        if (nearest < 0)
+            continue; // no wall particle within r_e: stays out of the gradient
+        const std::size_t j = at(idx[at(nearest)]);
+        // sep = r_j - r_i = r_W - r_D.
+        gradientPressure_[i] =
+            f_->pressure[j] - settings_.density * settings_.gravity.dot(sep[at(nearest)]);
+        gradientTypes_[i] = wall;
+    }
+}
+
+void FvpSystem::collide() {
+    // METHOD §12 [lit: Koshizuka & Oka 1996; MPS-Basic]: pairs closer than distance*dl that
+    // approach exchange an inelastic impulse along e_ij; velocities are read from a copy so
+    // the result does not depend on the particle order or the thread count.
+    const std::size_t n = at(particles_.size());
+    const double dmin = settings_.collisionDistance * constants_.spacing;
+    const double e = settings_.collisionRestitution;
+    const auto offsets = neighbours_.offsets();
+    const auto idx = neighbours_.indices();
+    std::vector<Vector> u0(f_->velocity);
+    std::vector<Vector> x0(f_->position);
+    Label count = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (f_->type[i] != static_cast<std::int32_t>(ParticleType::Fluid))
+            continue;
+        Vector du = Vector::Zero(), dx = Vector::Zero();
+        for (Label q = offsets[i]; q < offsets[i + 1]; ++q) {
+            const std::size_t j = at(idx[at(q)]);
+            if (f_->type[j] == static_cast<std::int32_t>(ParticleType::Inactive))
+                continue;
+            const Vector rij = x0[j] - x0[i];
+            const double r = rij.norm();
+            if (r >= dmin || r <= 1e-12 * constants_.spacing)
+                continue;
+            const Vector eij = rij / r;
+            const bool partnerMoves = moves(static_cast<Label>(j));
+            const double share = partnerMoves ? rho_[j] / (rho_[i] + rho_[j]) : 1.0;
+            const double approach = (u0[j] - u0[i]).dot(eij); // < 0: approaching
+            if (approach < 0.0)
+                du += (1.0 + e) * share * approach * eij;
+            dx -= 0.5 * share * (dmin - r) * eij;
+            ++count;
+        }
+        f_->velocity[i] += du;
+        f_->position[i] += dx;
+    }
+    report_.collisions = count;
+}
+
+void FvpSystem::computeBoundaryForces() {
+    // Force of the fluid on each boundary group, per unit depth:
+    //   pressure: the pressure of each wall/plate particle acting on its cell face,
+    //             F = sum_i p_i dl^(d-1) n_i, n_i = direction from the w-weighted mean of its
+    //             moving neighbours to the particle (the pmin pair terms are not antisymmetric,
+    //             so their reaction is not the wall load; the face integral is);
+    //   viscous:  minus the viscous pair terms sum_j V c_ij (u_j - u_i) the group gave the
+    //             moving particles (antisymmetric, so this is the exact reaction).
+    for (auto& fg : forces_)
+        fg = BoundaryForce{};
+    if (groups_.empty())
+        return;
+    const std::size_t n = at(particles_.size());
+    const auto offsets = neighbours_.offsets();
+    const auto idx = neighbours_.indices();
+    const auto sep = neighbours_.separations();
+    const double V = constants_.particleVolume;
+    const double face = V / constants_.spacing; // dl^(d-1)
+    const bool viscous =
+        !c_.empty() && settings_.viscosityTreatment == ViscosityTreatment::Implicit;
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::int32_t g = f_->group[i];
+        if (g < 0 || moves(static_cast<Label>(i)) ||
+            f_->type[i] == static_cast<std::int32_t>(ParticleType::Inactive))
+            continue;
+        Vector towardsFluid = Vector::Zero();
+        Vector viscousForce = Vector::Zero();
+        for (Label q = offsets[i]; q < offsets[i + 1]; ++q) {
+            const std::size_t j = at(idx[at(q)]);
+            if (!moves(static_cast<Label>(j)))
+                continue;
+            towardsFluid += w_[at(q)] * sep[at(q)];
+            if (viscous)
+                viscousForce += V * c_[at(q)] * (f_->velocity[j] - f_->velocity[i]);
+        }
+        const double norm = towardsFluid.norm();
+        if (norm > 0.0 && enters(Sum::Pressure, f_->type[i]))
+            forces_[at(g)].pressure -= (f_->pressure[i] * face / norm) * towardsFluid;
+        forces_[at(g)].viscous += viscousForce;
+    }
+}
+
+double FvpSystem::courantRate() const {
+    // max |u_ij . e_ij| / rbar over listed pairs with a moving particle, on the current
+    // positions (eq. 21); plus |u| / dl for the optional advection limit.
+    const std::size_t n = at(particles_.size());
+    const auto offsets = neighbours_.offsets();
+    const auto idx = neighbours_.indices();
+    const double R = coeffs_.radius;
+    double rate = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!moves(static_cast<Label>(i)) &&
+            f_->type[i] != static_cast<std::int32_t>(ParticleType::Plate))
+            continue;
+        for (Label q = offsets[i]; q < offsets[i + 1]; ++q) {
+            const std::size_t j = at(idx[at(q)]);
+            const Vector rij = f_->position[j] - f_->position[i];
+            const double r = rij.norm();
+            if (r <= 1e-12 * constants_.spacing)
+                continue;
+            const double v = std::abs((f_->velocity[j] - f_->velocity[i]).dot(rij)) / r;
+            rate = std::max(rate, v / std::max(r, R));
+        }
+    }
+    if (settings_.advectionLimit > 0.0) {
+        double umax = 0.0;
+        for (std::size_t i = 0; i < n; ++i)
+            if (moves(static_cast<Label>(i)))
+                umax = std::max(umax, f_->velocity[i].norm());
+        rate = std::max(rate,
+                        umax / (settings_.advectionLimit * constants_.spacing) * settings_.courant);
+    }
+    return rate;
+}
+
+void FvpSystem::updateController(double dt) {
+    const double rate = courantRate();
+    report_.courant = rate * dt;
+    const double eps = settings_.courant;
+    if (rate * controllerDt_ >= eps) {
+        while (rate * controllerDt_ >= eps)
+            controllerDt_ *= 0.5;
+        quietSteps_ = 0;
+        limitedBy_ = "courant";
+    } else if (rate * 2.0 * controllerDt_ < 0.5 * eps && controllerDt_ < maxDeltaT_) {
+        if (++quietSteps_ >= settings_.recoverySteps) {
+            controllerDt_ = std::min(2.0 * controllerDt_, maxDeltaT_);
+            quietSteps_ = 0;
+            limitedBy_ = "recovery";
+        }
+    } else {
+        quietSteps_ = 0;
+        if (controllerDt_ >= maxDeltaT_)
+            limitedBy_ = "maxDeltaT";
+    }
+    report_.limitedBy = limitedBy_;
+}
+
+void FvpSystem::checkFinite(double t, long stepIndex) const {
+    const std::size_t n = at(particles_.size());
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!moves(static_cast<Label>(i)))
+            continue;
+        const Vector& x = f_->position[i];
+        const Vector& u = f_->velocity[i];
+        if (!std::isfinite(x.x()) || !std::isfinite(x.y()) || !std::isfinite(u.x()) ||
+            !std::isfinite(u.y()) || !std::isfinite(f_->pressure[i]))
+            throw NumericalError(
+                fmt::format("particle {} has a non-finite position, velocity or pressure", i),
+                fmt::format("{} particle {}", toString(static_cast<ParticleType>(f_->type[i])), i),
+                stepIndex, t, "reduce deltaT or the CFL number (timeStep.courant)");
+        if (hasDomain_ &&
+            !((x.array() >= domainMin_.array()).all() && (x.array() <= domainMax_.array()).all()))
+            throw NumericalError(
+                fmt::format("particle {} left the domain at ({:.6g}, {:.6g}) m", i, x.x(), x.y()),
+                fmt::format("{} particle {}", toString(static_cast<ParticleType>(f_->type[i])), i),
+                stepIndex, t,
+                "enlarge the domain (constant/fvpProperties.yaml domain, or particleGen's), or "
+                "close the tank");
+    }
+}
+
+void FvpSystem::advance(double t, double dt, long stepIndex) {
+    FVP_CHECK(dt > 0.0, InternalError("FvpSystem::advance with a non-positive step"));
+    report_ = FvpStepReport{};
+    report_.deltaT = dt;
+    const std::size_t n = at(particles_.size());
+    xStart_ = f_->position;
+    uStart_ = f_->velocity;
+    moveBoundaries(t, dt); // prescribed particles now hold r^{n+1}, u^{n+1}
+    uStar_ = uStart_;
+    for (std::size_t i = 0; i < n; ++i)
+        if (!moves(static_cast<Label>(i)))
+            uStar_[i] = f_->velocity[i];
+    xStar_.resize(n);
+    for (long k = 0; k < settings_.nCorrectors; ++k) {
+        for (std::size_t i = 0; i < n; ++i)
+            xStar_[i] = moves(static_cast<Label>(i)) ? Vector(xStart_[i] + dt * uStar_[i])
+                                                     : f_->position[i];
+        buildNeighbours(xStar_);
+        {
+            auto scope = timed(timers_, "assembly");
+            detectSurface();
+            provisionalVelocity(dt, uStar_);
+            ppeSource(dt, k);
+        }
+        solvePressure(dt, t, stepIndex, k);
+        solveVelocity(dt, t, stepIndex);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        f_->numberDensity[i] = n_[i];
+        f_->freeSurface[i] = surface_[i];
+        if (moves(static_cast<Label>(i))) {
+            f_->position[i] = xStart_[i] + dt * uStar_[i];
+            f_->velocity[i] = uStar_[i];
+        }
+    }
+    {
+        auto scope = timed(timers_, "forces");
+        computeBoundaryForces();
+    }
+    if (settings_.collision)
+        collide();
+    checkFinite(t + dt, stepIndex);
+    double umax = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+        if (moves(static_cast<Label>(i)) && f_->velocity[i].norm() > umax) {
+            umax = f_->velocity[i].norm();
+            report_.maxSpeedAt = f_->position[i];
+        }
+    report_.maxSpeed = umax;
+    updateController(dt);
+}
+
+void FvpSystem::printSetup(std::ostream& os) const {
+    std::vector<Label> counts(numParticleTypes, 0);
+    for (const std::int32_t t : f_->type)
+        ++counts[at(t)];
+    os << fmt::format("    particles: {} (", particles_.size());
+    bool first = true;
+    for (int t = 0; t < numParticleTypes; ++t)
+        if (counts[at(t)] > 0) {
+            os << (first ? "" : ", ") << counts[at(t)] << " "
+               << toString(static_cast<ParticleType>(t));
+            first = false;
+        }
+    os << ")\n";
+    os << fmt::format("    spacing dl = {:g} m, kernel {} with r_e = {:g} m, n0 = {:.6f}, "
+                      "kappa_L = {:.6f}\n",
+                      constants_.spacing, kernel_->name(), kernel_->cutoff(), kernel_->n0(),
+                      coeffs_.kappaL);
+    os << fmt::format("    pressure solver {}, viscous solver {}, {} PISO correctors, PPE "
+                      "source {}\n",
+                      pressureSolver_->name(), viscousSolver_->name(), settings_.nCorrectors,
+                      toString(settings_.ppeSource));
+    for (std::size_t g = 0; g < groups_.size(); ++g)
+        os << fmt::format("    group {:<16} {}\n", groups_[g],
+                          motion_[g] ? motion_[g]->summary() : std::string("fixed"));
+    if (hasDomain_)
+        os << fmt::format("    domain [{:g}, {:g}] x [{:g}, {:g}] m\n", domainMin_.x(),
+                          domainMax_.x(), domainMin_.y(), domainMax_.y());
+}
+
+} // namespace fvp

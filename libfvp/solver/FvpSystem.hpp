@@ -1,0 +1,163 @@
+// The FVP fluid engine: one semi-implicit, PISO-like step of METHOD §6.3 on a particle cloud of
+// fluid, solid, wall, dummy and plate particles, usable without the driver (tests, the
+// coupling). FvpSolver (`solver: fvpFlow`) wraps it for the generic time loop.
+//
+// One step t^n -> t^{n+1} = t^n + dt (METHOD §6.3; [Z09] eqs. 14-20; Issa 1986):
+//
+//   prescribed particles (wall, dummy, plate groups with a `motion:`): r^{n+1}, u^{n+1} from
+//       their motion; a group that stops being present, or leaves the domain, becomes inactive
+//   u*_0 = u^n                                                    (fluid and solid)
+//   for k = 0 .. nCorrectors-1:
+//       r*   = r^n + dt u*_k                                      (eq. 14)
+//       neighbours, w_ij, n_i on r*; free-surface flags (n_i < beta n0, METHOD §5.1)
+//       u~   = u^n + dt g + dt rho^-1 <div mu grad u*_k>          (provisional velocity)
+//       A p = b: a_ij of eq. 20, free-surface columns eliminated, b = -source (METHOD §4.1-4.2)
+//       p**  = linear solve, warm-started from the last unclipped p; clip p < 0 (METHOD §4.1)
+//       a^p  = -(grad p**)/rho, pmin form (METHOD §3.1c, eq. 19)
+//       (rho/dt - div mu grad) u** = rho/dt u^n + rho a^p + rho g (implicit viscosity, §4.3)
+//       u*_{k+1} = u**
+//   r^{n+1} = r^n + dt u**,  u^{n+1} = u**,  p^{n+1} = p**       (fluid; solids: the coupling)
+//   collision limiter on pairs closer than 0.5 dl (METHOD §12), then the CFL rate for the
+//   next step (eq. 21, METHOD §6.2): halve dt while C >= epsilon, double it after
+//   recoverySteps quiet steps (C(2 dt) < epsilon/2), never above controlDict's maxDeltaT.
+//
+// Every loop over particles runs in a fixed order per particle (OpenMP over particles, no
+// cross-particle reduction except in fixed-order serial passes), so a run is bitwise the same
+// for any thread count, and the state file holds everything a restart needs (the unclipped
+// pressure used as the next initial guess, the controller's step and quiet count).
+//
+// Errors: a linear solve that does not converge, a NaN/Inf, or a fluid particle leaving the
+// domain throws NumericalError naming the step, time, system and residual or particle.
+#pragma once
+
+#include "libcore/neighbour/CellList.hpp"
+#include "libcore/neighbour/NeighbourList.hpp"
+#include "libcore/particles/ParticleSet.hpp"
+#include "libfvp/kernel/Kernel.hpp"
+#include "libfvp/linear/LinearSolver.hpp"
+#include "libfvp/operators/Operators.hpp"
+#include "libfvp/solver/FvpProvider.hpp"
+#include "libfvp/solver/FvpSettings.hpp"
+#include "libfvp/solver/SparseAssembly.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fvp {
+
+class PrescribedMotion;
+class StateReader;
+class StateWriter;
+class Timers;
+
+/// What the last step did (for the log line and the tests).
+struct FvpStepReport {
+    double deltaT = 0.0;
+    double courant = 0.0;                  ///< C(dt) of eq. 21 at the end of the step
+    std::string limitedBy;                 ///< what set the next step: courant, recovery, ...
+    std::vector<long> pressureIterations;  ///< per corrector
+    std::vector<double> pressureResiduals; ///< per corrector
+    long viscousIterations = 0;            ///< summed over correctors and components
+    double viscousResidual = 0.0;          ///< largest
+    Label unknowns = 0;                    ///< PPE unknowns of the last corrector
+    Label surfaceParticles = 0;
+    Label collisions = 0;
+    double maxSpeed = 0.0;              ///< m/s
+    Vector maxSpeedAt = Vector::Zero(); ///< where, m
+};
+
+/// The fluid's initial state as read from a state file.
+struct FluidState {
+    ParticleSet particles;
+    double spacing = 0.0;
+    std::vector<std::string> groups;
+    bool hasDomain = false;
+    Vector domainMin = Vector::Zero(), domainMax = Vector::Zero();
+};
+
+/// Read "particles@..." (the layout of libfvp/preprocessing/InitialParticles.hpp).
+FluidState readFluidState(const StateReader& state);
+
+class FvpSystem {
+public:
+    FvpSystem(FvpSettings settings, FluidState fluid, double maxDeltaT, Timers* timers = nullptr);
+    ~FvpSystem();
+
+    /// Restore the controller and the warm start (the particles come with the constructor).
+    void readState(const StateReader& state, double initialDeltaT);
+    void writeState(StateWriter& state) const;
+
+    /// The step the controller accepts next (and no further than the next motion event).
+    double maxDeltaT(double t) const;
+    /// One FVP step from t to t + dt.
+    void advance(double t, double dt, long stepIndex);
+
+    const ParticleSet& particles() const { return particles_; }
+    const FvpSettings& settings() const { return settings_; }
+    const FluidConstants& constants() const { return constants_; }
+    const std::vector<std::string>& groups() const { return groups_; }
+    std::span<const BoundaryForce> boundaryForces() const { return forces_; }
+    const FvpStepReport& lastStep() const { return report_; }
+    const Kernel& kernel() const { return *kernel_; }
+    Label size() const { return particles_.size(); }
+    /// Per-type particle counts, for the start-up print.
+    void printSetup(std::ostream& os) const;
+
+private:
+    struct Fields; // resolved references to the particle fields
+
+    void setUpGroups();
+    void moveBoundaries(double t, double dt);
+    void buildNeighbours(std::span<const Vector> x);
+    void detectSurface();
+    void provisionalVelocity(double dt, std::span<const Vector> uStar);
+    void ppeSource(double dt, long corrector);
+    void solvePressure(double dt, double t, long stepIndex, long corrector);
+    void solveVelocity(double dt, double t, long stepIndex);
+    void extrapolateDummyPressure();
+    void collide();
+    void computeBoundaryForces();
+    double courantRate() const;
+    void updateController(double dt);
+    void checkFinite(double t, long stepIndex) const;
+    bool moves(Label i) const;
+    NumericalError solverError(const char* system, const LinearSolveReport& r, double t,
+                               long stepIndex, long corrector) const;
+
+    FvpSettings settings_;
+    ParticleSet particles_;
+    std::vector<std::string> groups_;
+    std::unique_ptr<Fields> f_;
+    std::unique_ptr<Kernel> kernel_;
+    std::unique_ptr<Kernel> surfaceKernel_;
+    OperatorCoefficients coeffs_;
+    FluidConstants constants_;
+    std::unique_ptr<LinearSolver> pressureSolver_, viscousSolver_;
+    std::vector<std::unique_ptr<PrescribedMotion>> motion_; ///< per group (null: fixed)
+    bool hasDomain_ = false;
+    Vector domainMin_, domainMax_;
+    double maxDeltaT_;
+    Timers* timers_;
+
+    // Controller (METHOD §6.2), part of the state.
+    double controllerDt_ = 0.0;
+    long quietSteps_ = 0;
+    std::string limitedBy_ = "initial";
+
+    // Work arrays, reused every step.
+    std::vector<Vector> xStart_, uStart_, xStar_, uStar_, uTilde_, accel_, visc_;
+    std::vector<double> rho_, mu_, w_, a_, c_, n_, source_, diag_, nStart_;
+    std::vector<std::uint8_t> active_, surface_, unknown_;
+    std::vector<double> gradientPressure_;    ///< p with the dummy extrapolation
+    std::vector<std::int32_t> gradientTypes_; ///< types with dummy entering grad p
+    CellList cells_;
+    NeighbourList neighbours_;
+    UnknownMap pressureMap_, velocityMap_;
+    SparseMatrix A_, M_;
+    DenseVector b_, x_, rhs_, sol_;
+    std::vector<BoundaryForce> forces_;
+    FvpStepReport report_;
+};
+
+} // namespace fvp

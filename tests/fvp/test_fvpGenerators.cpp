@@ -1,0 +1,336 @@
+// particleGen generators of libfvp (METHOD §5.3, §5.4): fluidBlock, tank and plate place their
+// particles on the cell-centred lattice — the paper's water column has 60 x 120 particles, the
+// tank's wall layer lies dl/2 outside the physical wall and its dummy layers beyond, the corners
+// are filled as square rings, the plate stands on the floor without overlapping it — refuse
+// boxes that are not whole cells, and the overlap search finds the first close pair. The
+// initial state round-trips through a state file.
+#include "libcore/config/Dictionary.hpp"
+#include "libcore/config/Parameters.hpp"
+#include "libcore/io/StateFile.hpp"
+#include "libcore/preprocessing/Scene.hpp"
+#include "libfvp/particles/ParticleType.hpp"
+#include "libfvp/preprocessing/InitialParticles.hpp"
+#include "libfvp/registerFvpModels.hpp"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <random>
+#include <string>
+
+namespace fvp {
+namespace {
+
+constexpr double dl = 1.0e-3;
+constexpr double eps = 1e-12;
+
+/// Run the generators of `yaml` (a `generators:` block) in order on a scene of spacing `dl`.
+Scene generate(const std::string& yaml, double spacing = dl) {
+    registerFvpModels();
+    ParameterSchema s("test");
+    s.modelMap("generators", "particleGenerator");
+    const ParameterValues p = s.read(Dictionary::fromString(yaml, "particleGenDict.yaml"));
+    Scene scene;
+    scene.spacing = spacing;
+    for (const auto& choice : p.models("generators")) {
+        const SceneGenerator::Context ctx{scene};
+        SceneGenerator::Factory::instance().create(choice, ctx)->generate(scene);
+    }
+    return scene;
+}
+
+/// The message and hint of the InputError `yaml` raises ("" when it raises none).
+std::string inputError(const std::string& yaml, double spacing = dl) {
+    try {
+        generate(yaml, spacing);
+    } catch (const InputError& e) {
+        return std::string(e.what()) + "\nfix: " + e.hint();
+    }
+    return {};
+}
+
+const std::string paperTank =
+    "  tank:\n    type: tank\n    tank: { min: [0, 0], max: [0.26, 0.26] }\n";
+const std::string paperWater =
+    "  water:\n    type: fluidBlock\n    fluidBlock: { min: [0, 0], max: [0.06, 0.12] }\n";
+
+std::int32_t code(ParticleType t) {
+    return static_cast<std::int32_t>(t);
+}
+
+/// Index of `x / dl - 1/2` on the lattice (asserts that it is a lattice value).
+long cellIndex(double x) {
+    const double c = x / dl - 0.5;
+    EXPECT_NEAR(c, std::round(c), 1e-9) << "not a cell centre: " << x;
+    return std::lround(c);
+}
+
+TEST(FvpGenerators, FluidBlockIsThePapersWaterColumn) {
+    const Scene s = generate("generators:\n  water:\n    type: fluidBlock\n    fluidBlock: "
+                             "{ min: [0, 0], max: [0.06, 0.12], velocity: [0.5, -1] }\n");
+    ASSERT_EQ(s.particles.size(), 7200u); // 60 x 120
+    EXPECT_TRUE(s.groups.empty());
+    Vector lo = Vector::Constant(1.0), hi = Vector::Constant(-1.0);
+    for (const auto& p : s.particles) {
+        EXPECT_EQ(p.type, code(ParticleType::Fluid));
+        EXPECT_EQ(p.group, -1);
+        EXPECT_EQ(p.bodyId, -1);
+        EXPECT_EQ(p.velocity, Vector(0.5, -1.0));
+        cellIndex(p.position.x());
+        cellIndex(p.position.y());
+        lo = lo.cwiseMin(p.position);
+        hi = hi.cwiseMax(p.position);
+    }
+    EXPECT_NEAR(lo.x(), 0.5 * dl, eps);
+    EXPECT_NEAR(lo.y(), 0.5 * dl, eps);
+    EXPECT_NEAR(hi.x(), 0.06 - 0.5 * dl, eps);
+    EXPECT_NEAR(hi.y(), 0.12 - 0.5 * dl, eps);
+    // Rows outer, x inner: particle 61 is the second of the second row.
+    EXPECT_NEAR(s.particles[61].position.x(), 1.5 * dl, eps);
+    EXPECT_NEAR(s.particles[61].position.y(), 1.5 * dl, eps);
+    // A perfect lattice: nearest neighbours at dl, none closer.
+    EXPECT_EQ(firstParticleOverlap(s.particles, 0.999 * dl).first, -1);
+    EXPECT_GE(firstParticleOverlap(s.particles, 1.001 * dl).first, 0);
+}
+
+TEST(FvpGenerators, FluidBlockRefusesBoxesThatAreNotWholeCells) {
+    const std::string bad = inputError("generators:\n  water:\n    type: fluidBlock\n    "
+                                       "fluidBlock: { min: [0, 0], max: [0.0605, 0.12] }\n");
+    EXPECT_NE(bad.find("max.x - min.x = 0.0605 m is not a whole number of particle spacings"),
+              std::string::npos)
+        << bad;
+    EXPECT_NE(bad.find("0.5 dl"), std::string::npos) << bad;
+    EXPECT_NE(bad.find("max.x = 0.06 or 0.061"), std::string::npos) << bad;
+    const std::string badY = inputError("generators:\n  water:\n    type: fluidBlock\n    "
+                                        "fluidBlock: { min: [0, 0.0001], max: [0.06, 0.12] }\n");
+    EXPECT_NE(badY.find("max.y - min.y"), std::string::npos) << badY;
+    EXPECT_NE(badY.find("0.9 dl"), std::string::npos) << badY;
+    // Within 1e-6 dl is whole.
+    EXPECT_EQ(generate("generators:\n  water:\n    type: fluidBlock\n    fluidBlock: "
+                       "{ min: [0, 0], max: [0.0100000000001, 0.01] }\n")
+                  .particles.size(),
+              100u);
+    const std::string empty = inputError("generators:\n  water:\n    type: fluidBlock\n    "
+                                         "fluidBlock: { min: [0, 0], max: [0.06, 0] }\n");
+    EXPECT_NE(empty.find("less than one particle spacing"), std::string::npos) << empty;
+    const std::string noSpacing = inputError("generators:\n" + paperWater, 0.0);
+    EXPECT_NE(noSpacing.find("generator 'water' (fluidBlock) makes particles, but the particle "
+                             "spacing is not set"),
+              std::string::npos)
+        << noSpacing;
+}
+
+TEST(FvpGenerators, TankLayersAreCellCentredWithFilledCorners) {
+    const Scene s = generate("generators:\n" + paperTank);
+    ASSERT_EQ(s.groups, (std::vector<std::string>{"tank.floor", "tank.left", "tank.right"}));
+    std::map<std::int32_t, std::size_t> perGroup, perType;
+    for (const auto& p : s.particles) {
+        ++perGroup[p.group];
+        ++perType[p.type];
+        EXPECT_EQ(p.bodyId, -1);
+        EXPECT_EQ(p.velocity, Vector::Zero());
+        // Cell index outside the walls: -1 is the first layer beyond x = 0 (y = 0), 260 beyond
+        // x = 0.26.
+        const long i = cellIndex(p.position.x()), j = cellIndex(p.position.y());
+        const long m = i < 0 ? -1 - i : (i >= 260 ? i - 260 : -1); // layer beyond a side wall
+        const long k = j < 0 ? -1 - j : -1;                        // layer below the floor
+        ASSERT_TRUE(m >= 0 || k >= 0) << "particle inside the tank at " << p.position.transpose();
+        ASSERT_LT(std::max(m, k), 3);
+        EXPECT_LT(j, 260) << "side walls end at max.y";
+        // Square rings: wall type in ring 0, dummy beyond; corners belong to the floor.
+        const long ring = std::max(m, k);
+        EXPECT_EQ(p.type, code(ring == 0 ? ParticleType::Wall : ParticleType::Dummy))
+            << p.position.transpose();
+        const std::int32_t group = k >= 0 ? 0 : (i < 0 ? 1 : 2);
+        EXPECT_EQ(p.group, group) << p.position.transpose();
+    }
+    EXPECT_EQ(perGroup[0], 3u * (260u + 6u)); // 798
+    EXPECT_EQ(perGroup[1], 3u * 260u);
+    EXPECT_EQ(perGroup[2], 3u * 260u);
+    EXPECT_EQ(perType[code(ParticleType::Wall)], 262u + 2u * 260u); // 782
+    EXPECT_EQ(perType[code(ParticleType::Dummy)], s.particles.size() - 782u);
+    // The floor rows at -dl/2 (wall), -3dl/2 and -5dl/2 (dummy), in order, x ascending.
+    const auto& f = s.particles;
+    EXPECT_NEAR(f[3].position.x(), 0.5 * dl, eps); // after the 3 corner particles
+    EXPECT_NEAR(f[3].position.y(), -0.5 * dl, eps);
+    EXPECT_EQ(f[3].type, code(ParticleType::Wall));
+    EXPECT_NEAR(f[266 + 3].position.y(), -1.5 * dl, eps);
+    EXPECT_EQ(f[266 + 3].type, code(ParticleType::Dummy));
+    EXPECT_NEAR(f[2 * 266 + 3].position.y(), -2.5 * dl, eps);
+    EXPECT_EQ(f[2 * 266 + 3].type, code(ParticleType::Dummy));
+    // Corner particles of the first row: (-5dl/2, -dl/2) dummy, (-dl/2, -dl/2) wall.
+    EXPECT_NEAR(f[0].position.x(), -2.5 * dl, eps);
+    EXPECT_EQ(f[0].type, code(ParticleType::Dummy));
+    EXPECT_NEAR(f[2].position.x(), -0.5 * dl, eps);
+    EXPECT_EQ(f[2].type, code(ParticleType::Wall));
+    EXPECT_NEAR(f[265].position.x(), 0.26 + 2.5 * dl, eps);
+    // Side walls: the left wall's first row is x = -5dl/2, -3dl/2, -dl/2 at y = dl/2.
+    const std::size_t left = 798;
+    EXPECT_NEAR(f[left].position.x(), -2.5 * dl, eps);
+    EXPECT_NEAR(f[left + 2].position.x(), -0.5 * dl, eps);
+    EXPECT_NEAR(f[left + 2].position.y(), 0.5 * dl, eps);
+    EXPECT_EQ(f[left + 2].type, code(ParticleType::Wall));
+    EXPECT_NEAR(f[left + 3 * 259 + 2].position.y(), 0.26 - 0.5 * dl, eps);
+    const std::size_t right = left + 780;
+    EXPECT_NEAR(f[right].position.x(), 0.26 + 0.5 * dl, eps);
+    EXPECT_EQ(f[right].type, code(ParticleType::Wall));
+    // A lattice: no pair closer than dl.
+    EXPECT_EQ(firstParticleOverlap(s.particles, 0.999 * dl).first, -1);
+}
+
+TEST(FvpGenerators, TankWithTopAndTwoWallLayers) {
+    const Scene s = generate("generators:\n  box:\n    type: tank\n    tank: { min: [0, 0], max: "
+                             "[0.01, 0.02], wallLayers: 2, dummyLayers: 1, walls: [left, right, "
+                             "floor, top] }\n");
+    ASSERT_EQ(s.groups,
+              (std::vector<std::string>{"box.floor", "box.left", "box.right", "box.top"}));
+    std::map<std::int32_t, std::size_t> perGroup;
+    std::size_t wall = 0;
+    for (const auto& p : s.particles) {
+        ++perGroup[p.group];
+        wall += p.type == code(ParticleType::Wall);
+    }
+    EXPECT_EQ(perGroup[0], 3u * (10u + 6u));
+    EXPECT_EQ(perGroup[1], 3u * 20u);
+    EXPECT_EQ(perGroup[2], 3u * 20u);
+    EXPECT_EQ(perGroup[3], 3u * (10u + 6u));
+    // Rings 0 and 1 are wall: 2 (10 + 2*2) per horizontal wall, 2 * 20 per side wall.
+    EXPECT_EQ(wall, 2u * 2u * 14u + 2u * 2u * 20u);
+    EXPECT_EQ(firstParticleOverlap(s.particles, 0.999 * dl).first, -1);
+    // A floor alone has no corners.
+    EXPECT_EQ(generate("generators:\n  f:\n    type: tank\n    tank: { min: [0, 0], max: [0.01, "
+                       "0.02], walls: [floor] }\n")
+                  .particles.size(),
+              30u);
+    EXPECT_NE(inputError("generators:\n  f:\n    type: tank\n    tank: { min: [0, 0], max: [0.01, "
+                         "0.02], walls: [floor, floor] }\n")
+                  .find("listed twice"),
+              std::string::npos);
+}
+
+TEST(FvpGenerators, PlateStandsOnTheFloorBesideTheWater) {
+    const Scene s = generate("generators:\n" + paperTank + paperWater +
+                             "  plate:\n    type: plate\n    plate: { x: 0.06, bottom: 0, top: "
+                             "0.14 }\n");
+    ASSERT_EQ(s.groups,
+              (std::vector<std::string>{"tank.floor", "tank.left", "tank.right", "plate"}));
+    const std::size_t begin = 2358 + 7200;
+    ASSERT_EQ(s.particles.size(), begin + 3u * 140u);
+    std::size_t plate = 0;
+    for (std::size_t n = begin; n < s.particles.size(); ++n) {
+        const auto& p = s.particles[n];
+        EXPECT_EQ(p.group, 3);
+        const long i = cellIndex(p.position.x()) - 60, j = cellIndex(p.position.y());
+        ASSERT_GE(i, 0);
+        ASSERT_LT(i, 3);
+        ASSERT_GE(j, 0);
+        ASSERT_LT(j, 140);
+        EXPECT_EQ(p.type, code(i == 0 ? ParticleType::Plate : ParticleType::Dummy));
+        plate += p.type == code(ParticleType::Plate);
+    }
+    EXPECT_EQ(plate, 140u);
+    EXPECT_NEAR(s.particles[begin].position.x(), 0.06 + 0.5 * dl, eps);
+    EXPECT_NEAR(s.particles[begin].position.y(), 0.5 * dl, eps);
+    // Tank, water and plate on one lattice: no pair closer than dl.
+    EXPECT_EQ(firstParticleOverlap(s.particles, 0.999 * dl).first, -1);
+    // On the left side the layers mirror, x ascending.
+    const Scene l = generate("generators:\n  p:\n    type: plate\n    plate: { x: 0.06, bottom: 0, "
+                             "top: 0.002, side: left, dummyLayers: 1 }\n");
+    ASSERT_EQ(l.particles.size(), 4u);
+    EXPECT_NEAR(l.particles[0].position.x(), 0.06 - 1.5 * dl, eps);
+    EXPECT_EQ(l.particles[0].type, code(ParticleType::Dummy));
+    EXPECT_NEAR(l.particles[1].position.x(), 0.06 - 0.5 * dl, eps);
+    EXPECT_EQ(l.particles[1].type, code(ParticleType::Plate));
+    EXPECT_NE(inputError("generators:\n  p:\n    type: plate\n    plate: { x: 0.06, bottom: 0, "
+                         "top: 0.1405 }\n")
+                  .find("top - bottom = 0.1405 m is not a whole number"),
+              std::string::npos);
+}
+
+TEST(FvpGenerators, OverlapSearchFindsTheFirstClosePair) {
+    std::vector<ParticleSpec> p(4);
+    p[0].position = Vector(0, 0);
+    p[1].position = Vector(1, 1);
+    p[2].position = Vector(1.0004, 1);
+    p[3].position = Vector(0.0003, 0.0003);
+    EXPECT_EQ(firstParticleOverlap(p, 5e-4), (std::pair<long, long>{0, 3}));
+    p[3].position = Vector(0.0005, 0); // exactly at the distance is allowed
+    EXPECT_EQ(firstParticleOverlap(p, 5e-4), (std::pair<long, long>{1, 2}));
+    EXPECT_EQ(firstParticleOverlap(p, 0.0).first, -1);
+    EXPECT_EQ(firstParticleOverlap({}, 5e-4).first, -1);
+    // Against brute force on a random cloud, including negative and far-apart coordinates.
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(-0.05, 0.05);
+    std::vector<ParticleSpec> cloud(400);
+    for (auto& q : cloud)
+        q.position = Vector(u(rng), u(rng));
+    cloud.back().position = Vector(1e3, -1e3);
+    for (double d : {1e-4, 1e-3, 3e-3}) {
+        std::pair<long, long> brute{-1, -1};
+        for (long i = 0; i < 400 && brute.first < 0; ++i)
+            for (long j = i + 1; j < 400; ++j)
+                if ((cloud[static_cast<std::size_t>(i)].position -
+                     cloud[static_cast<std::size_t>(j)].position)
+                        .norm() < d) {
+                    brute = {i, j};
+                    break;
+                }
+        EXPECT_EQ(firstParticleOverlap(cloud, d), brute) << d;
+    }
+    // A fluid block reaching into the tank's left wall layer.
+    const Scene s = generate("generators:\n" + paperTank +
+                             "  water:\n    type: fluidBlock\n    fluidBlock: { min: [-0.001, 0], "
+                             "max: [0.06, 0.12] }\n");
+    const auto [i, j] = firstParticleOverlap(s.particles, 0.5 * dl);
+    ASSERT_GE(i, 0);
+    EXPECT_EQ(s.particles[static_cast<std::size_t>(i)].group, 1); // tank.left
+    EXPECT_EQ(s.particles[static_cast<std::size_t>(j)].type, code(ParticleType::Fluid));
+}
+
+TEST(FvpGenerators, GroupsAreUnique) {
+    Scene s;
+    EXPECT_EQ(s.addGroup("a"), 0);
+    EXPECT_EQ(s.addGroup("b"), 1);
+    EXPECT_EQ(s.findGroup("b"), 1);
+    EXPECT_EQ(s.findGroup("c"), -1);
+    EXPECT_THROW(s.addGroup("a"), Error);
+}
+
+TEST(FvpGenerators, InitialParticlesRoundTripThroughAStateFile) {
+    const Scene s = generate("generators:\n" + paperTank + paperWater);
+    StateWriter w;
+    writeInitialParticles(s, w);
+    const auto file =
+        std::filesystem::temp_directory_path() /
+        fmt::format("fvpGenerators_{}.fvp", ::testing::UnitTest::GetInstance()->random_seed());
+    w.write(file);
+    const StateReader r = StateReader::read(file);
+    std::filesystem::remove(file);
+    EXPECT_EQ(r.getReal("particles.spacing"), dl);
+    EXPECT_EQ(r.getString("particles.groups"), "tank.floor\ntank.left\ntank.right");
+    ParticleSet set;
+    r.getParticles("particles", set);
+    ASSERT_EQ(set.size(), static_cast<Label>(s.particles.size()));
+    const auto& x = set.get<Vector>(field::position);
+    const auto& v = set.get<Vector>(field::velocity);
+    const auto& pr = set.get<double>(field::pressure);
+    const auto& t = set.get<std::int32_t>(field::type);
+    const auto& g = set.get<std::int32_t>("group");
+    const auto& b = set.get<std::int64_t>(field::bodyId);
+    for (std::size_t n = 0; n < s.particles.size(); ++n) {
+        EXPECT_EQ(x[n], s.particles[n].position);
+        EXPECT_EQ(v[n], Vector::Zero());
+        EXPECT_EQ(pr[n], 0.0);
+        EXPECT_EQ(t[n], s.particles[n].type);
+        EXPECT_EQ(g[n], s.particles[n].group);
+        EXPECT_EQ(b[n], -1);
+    }
+    EXPECT_EQ(set.field(field::position).info.unit, "m");
+    EXPECT_EQ(set.field("group").info.type, FieldType::Int32);
+}
+
+} // namespace
+} // namespace fvp
