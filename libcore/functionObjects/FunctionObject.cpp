@@ -90,9 +90,12 @@ void DatFile::open() {
                       "check the permissions and the free disk space");
     out_ << "# " << title_ << "\n";
     out_ << "# " << fmt::format("{:<22}", "Time [s]");
-    for (const auto& c : columns_)
-        out_ << " "
-             << fmt::format("{:<22}", c.unit.empty() ? c.name : c.name + " [" + c.unit + "]");
+    for (const auto& c : columns_) {
+        // At least two spaces between header columns (readers split on two or more spaces),
+        // also after a name longer than the column width.
+        const std::string text = c.unit.empty() ? c.name : c.name + " [" + c.unit + "]";
+        out_ << " " << fmt::format("{:<22}", text) << (text.size() >= 22 ? " " : "");
+    }
     out_ << "\n";
     out_.flush();
 }

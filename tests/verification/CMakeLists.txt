@@ -2,3 +2,7 @@
 add_test(NAME verification.demCollapseOverlap12 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demCollapseOverlap.sh)
 set_tests_properties(verification.demCollapseOverlap12 PROPERTIES LABELS verification TIMEOUT 600
     ENVIRONMENT "PATH=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}:$ENV{PATH}")
+
+add_test(NAME verification.fvpDamBreakMartinMoyceCoarse COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fvpDamBreakCoarse.sh)
+set_tests_properties(verification.fvpDamBreakMartinMoyceCoarse PROPERTIES LABELS verification TIMEOUT 900
+    ENVIRONMENT "PATH=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}:$ENV{PATH}")

@@ -1,0 +1,10 @@
+solver: fvpFlow
+startFrom: startTime
+startTime: 0
+endTime: @END@
+deltaT: 1.0e-4
+maxDeltaT: 1.0e-4
+writeControl: runTime
+writeInterval: 100
+writeAtEnd: false
+logInterval: 1

@@ -1,0 +1,2 @@
+pressure: { type: @SOLVER@ }
+viscous: { type: iccg, iccg: { tolerance: 1.0e-10 } }

@@ -1,0 +1,65 @@
+#!/bin/bash
+# FVP dam-break benchmark (issue 4 item 7): the paper's water column (0.06 m x 0.12 m, n^2 = 2)
+# in its 0.26 m tank without the plate, at dl = 4, 2 and 1 mm, STEPS full PISO steps from rest
+# (dt = 1e-4 s), REPEAT runs each; for every linear solver of the pressure equation.
+# Reports particle-steps per second (median), the time split from the solver's profile
+# (neighbours, assembly, pressure solve, viscous solve, other) and the PPE iterations per solve,
+# as a Markdown table on stdout (docs/performance.md).
+#
+#   bench/runFvpDamBreak.sh                         all spacings, iccg jacobiCG cholmod
+#   SPACINGS="0.002" SOLVERS=iccg THREADS="1 2" REPEAT=5 STEPS=200 bench/runFvpDamBreak.sh
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+bin="${OPENFVP_BIN:-$root/build/bin}"
+SPACINGS=${SPACINGS:-"0.004 0.002 0.001"}
+SOLVERS=${SOLVERS:-"iccg jacobiCG cholmod"}
+THREADS=${THREADS:-"1"}
+REPEAT=${REPEAT:-5}
+STEPS=${STEPS:-200}
+work=$(mktemp -d /tmp/openfvp-bench-XXXXXX)
+trap 'rm -rf "$work"' EXIT
+
+echo "| dl [mm] | particles | solver | threads | particle-steps/s (median of $REPEAT) | neighbours | assembly | pressure solve | viscous solve | other | PPE iterations per solve |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|"
+for dl in $SPACINGS; do
+    for solver in $SOLVERS; do
+        for th in $THREADS; do
+            c="$work/case"
+            rm -rf "$c"
+            cp -r "$root/bench/fvpDamBreak" "$c"
+            sed -i "s/@DL@/$dl/" "$c/system/particleGenDict.yaml"
+            sed -i "s/@SOLVER@/$solver/" "$c/system/fvpSolution.yaml"
+            sed -i "s/@END@/$(awk -v s="$STEPS" 'BEGIN{printf "%.10g", s*1e-4}')/" "$c/system/controlDict.yaml"
+            "$bin/particleGen" -c "$c" > "$c/log.particleGen"
+            rates=() ; logs=()
+            for r in $(seq "$REPEAT"); do
+                rm -rf "$c"/0.* "$c/postProcessing"
+                OMP_NUM_THREADS=$th "$bin/fvpFlow" -c "$c" > "$c/log.$r" 2>&1
+                rates+=("$(sed -n 's/.*(\([0-9.e+]*\) particle-steps per second).*/\1/p' "$c/log.$r")")
+                logs+=("$c/log.$r")
+            done
+            /usr/bin/python3 - "$dl" "$solver" "$th" "${logs[@]}" <<'PY'
+import re, statistics, sys
+dl, solver, th, logs = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
+rates, splits, iters, n = [], [], [], 0
+for path in logs:
+    text = open(path).read()
+    rates.append(float(re.search(r"\(([0-9.e+]+) particle-steps per second\)", text).group(1)))
+    n = int(re.search(r"particles: (\d+)", text).group(1))
+    prof = dict((m.group(1).strip(), float(m.group(2))) for m in
+                re.finditer(r"^(neighbours|assembly|pressure solve|viscous solve|solve|forces)\s+([0-9.]+)", text, re.M))
+    total = float(re.search(r"^total\s+([0-9.]+)", text, re.M).group(1))
+    other = total - sum(prof.get(k, 0.0) for k in ("neighbours", "assembly", "pressure solve", "viscous solve"))
+    splits.append([prof.get("neighbours", 0) / total, prof.get("assembly", 0) / total,
+                   prof.get("pressure solve", 0) / total, prof.get("viscous solve", 0) / total, other / total])
+    for m in re.finditer(r"iters ([0-9/]+) res", text):
+        iters += [int(x) for x in m.group(1).split("/")]
+k = rates.index(statistics.median_high(rates))
+s = splits[k]
+print(f"| {1000 * float(dl):g} | {n} | {solver} | {th} | {statistics.median(rates):.3g} | "
+      + " | ".join(f"{100 * v:.0f} %" for v in s)
+      + f" | {statistics.mean(iters):.1f} |")
+PY
+        done
+    done
+done
