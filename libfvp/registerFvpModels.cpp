@@ -5,6 +5,7 @@
 #include "libfvp/functionObjects/ColumnHeight.hpp"
 #include "libfvp/functionObjects/FluidStatistics.hpp"
 #include "libfvp/functionObjects/PressureProbes.hpp"
+#include "libfvp/functionObjects/SurfaceElevation.hpp"
 #include "libfvp/functionObjects/SurgeFront.hpp"
 #include "libfvp/functionObjects/WallForces.hpp"
 #include "libfvp/kernel/FvpAsin.hpp"
@@ -54,6 +55,7 @@ void registerFvpModels() {
     fluidFunctions.add<functionObjects::PressureProbes>("pressureProbes");
     fluidFunctions.add<functionObjects::WallForces>("wallForces");
     fluidFunctions.add<functionObjects::FluidStatistics>("fluidStatistics");
+    fluidFunctions.add<functionObjects::SurfaceElevation>("surfaceElevation");
 
     // particleGen generators (family particleGenerator, METHOD §5.3, §5.4).
     auto& generators = SceneGenerator::Factory::instance();

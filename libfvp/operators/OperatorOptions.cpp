@@ -2,6 +2,7 @@
 
 #include "libcore/error/Error.hpp"
 #include "libcore/util/Strings.hpp"
+#include "libfvp/operators/EnumWords.hpp"
 
 #include <fmt/format.h>
 
@@ -12,24 +13,14 @@ namespace fvp {
 
 namespace {
 
+using enumWords::parse;
+using enumWords::words;
+
 constexpr std::array<const char*, 4> gradientFormWords{"pmin", "diff", "paper_literal",
                                                        "corrected"};
 constexpr std::array<const char*, 2> laplacianWords{"paper", "lattice"};
 constexpr std::array<const char*, 2> densityWords{"pair", "own"};
 constexpr std::array<const char*, 2> wallSlipWords{"noslip", "freeslip"};
-
-template <std::size_t N> std::vector<std::string> words(const std::array<const char*, N>& a) {
-    return {a.begin(), a.end()};
-}
-
-template <class E, std::size_t N>
-E parse(const std::string& word, const std::array<const char*, N>& a, const char* what) {
-    for (std::size_t k = 0; k < N; ++k)
-        if (word == a[k])
-            return static_cast<E>(k);
-    throw Error(fmt::format("unknown {} '{}'.{}", what, word, didYouMean(word, words(a))), {},
-                fmt::format("valid values: {}", join(words(a))));
-}
 
 } // namespace
 

@@ -1,18 +1,18 @@
 // Particle types of the FVP fluid and which sums each type enters: the one place that says so.
 //
 // Description (METHOD §0, [lit: Koshizuka & Oka 1996; MPS-Basic; PolyMPS])
+// clang-format off
 //
-//   | type     | moves                         | n_i | PPE unknown | grad p, div u, PPE | viscous
-//   (noslip / freeslip) |
-//   |----------|-------------------------------|-----|-------------|--------------------|-----------------------------|
-//   | fluid    | momentum equation             | yes | yes*        | yes                | yes / yes
-//   | | solid    | as fluid, then rigid (PMS)    | yes | yes*        | yes                | yes /
-//   yes                   | | wall     | prescribed                    | yes | yes*        | yes |
-//   yes / no                    | | dummy    | prescribed                    | yes | no          |
-//   no                 | yes / no                    | | plate    | prescribed (v = (0, 2 m/s))   |
-//   yes | yes*        | yes                | yes / no                    | | inactive | - | no  |
-//   no          | no                 | no / no                     |
+//   | type     | moves                       | n_i | PPE unknown | grad p, div u, PPE | viscous (noslip / freeslip) |
+//   |----------|-----------------------------|-----|-------------|--------------------|-----------------------------|
+//   | fluid    | momentum equation           | yes | yes*        | yes                | yes / yes                   |
+//   | solid    | as fluid, then rigid (PMS)  | yes | yes*        | yes                | yes / yes                   |
+//   | wall     | prescribed                  | yes | yes*        | yes                | yes / no                    |
+//   | dummy    | prescribed                  | yes | no          | no                 | yes / no                    |
+//   | plate    | prescribed (v = (0, 2 m/s)) | yes | yes*        | yes                | yes / no                    |
+//   | inactive | -                           | no  | no          | no                 | no / no                     |
 //
+// clang-format on
 //   * unless flagged free surface (Dirichlet p = 0, METHOD §4.1). freeslip (METHOD §3.5,
 //   wall_slip) drops the boundary types wall, dummy and plate from the viscous sum.
 //

@@ -5,6 +5,7 @@
 #include "libcore/util/Strings.hpp"
 #include "libfvp/kernel/Kernel.hpp"
 #include "libfvp/linear/LinearSolver.hpp"
+#include "libfvp/operators/EnumWords.hpp"
 
 #include <fmt/format.h>
 
@@ -14,22 +15,12 @@ namespace fvp {
 
 namespace {
 
+using enumWords::parse;
+using enumWords::words;
+
 constexpr std::array<const char*, 6> ppeSourceWords{"div_paper", "div_proj", "pnd",
                                                     "blend",     "hs",       "hs_ecs"};
 constexpr std::array<const char*, 3> viscosityWords{"implicit", "explicit", "none"};
-
-template <std::size_t N> std::vector<std::string> words(const std::array<const char*, N>& a) {
-    return {a.begin(), a.end()};
-}
-
-template <class E, std::size_t N>
-E parse(const std::string& word, const std::array<const char*, N>& a, const char* what) {
-    for (std::size_t k = 0; k < N; ++k)
-        if (word == a[k])
-            return static_cast<E>(k);
-    throw Error(fmt::format("unknown {} '{}'.{}", what, word, didYouMean(word, words(a))), {},
-                fmt::format("valid values: {}", join(words(a))));
-}
 
 std::shared_ptr<ParameterSchema> sub(const std::string& title) {
     return std::make_shared<ParameterSchema>(title);

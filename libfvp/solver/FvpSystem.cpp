@@ -48,6 +48,28 @@ bool isPrescribedType(std::int32_t t) {
     return t >= 0 && t < numParticleTypes && traits(static_cast<ParticleType>(t)).prescribedMotion;
 }
 
+/// n_i = sum_j w(|x_j - x_i|) over the pairs of `nl` with `kernel` on the positions `x`
+/// (which may differ from those the list was built on: PND and blend sources, METHOD §4.2).
+void numberDensityOver(const NeighbourList& nl, std::span<const std::int32_t> type,
+                       const Kernel& kernel, std::span<const Vector> x, std::vector<double>& out) {
+    const std::size_t n = x.size();
+    out.assign(n, 0.0);
+    const auto offsets = nl.offsets();
+    const auto idx = nl.indices();
+    const bool fvpParallel = useThreads(static_cast<long>(n));
+    FVP_OMP_PARALLEL_FOR
+    for (std::size_t i = 0; i < n; ++i) {
+        double s = 0.0;
+        if (enters(Sum::NumberDensity, type[i]))
+            for (Label q = offsets[i]; q < offsets[i + 1]; ++q) {
+                const std::size_t j = at(idx[at(q)]);
+                if (enters(Sum::NumberDensity, type[j]))
+                    s += kernel.weight((x[j] - x[i]).norm());
+            }
+        out[i] = s;
+    }
+}
+
 } // namespace
 
 struct FvpSystem::Fields {
@@ -120,7 +142,8 @@ FluidState readFluidState(const StateReader& state) {
 FvpSystem::FvpSystem(FvpSettings settings, FluidState fluid, double maxDeltaT, Timers* timers)
     : settings_(std::move(settings)), particles_(std::move(fluid.particles)),
       groups_(std::move(fluid.groups)), f_(std::make_unique<Fields>(Fields::add(particles_))),
-      maxDeltaT_(maxDeltaT), timers_(timers) {
+      maxDeltaT_(maxDeltaT), timers_(timers),
+      controller_(settings_.courant, settings_.recoverySteps, maxDeltaT) {
     if (!(fluid.spacing > 0.0))
         throw IoError(
             fmt::format("the particle spacing {} m of the state is not positive", fluid.spacing),
@@ -146,7 +169,6 @@ FvpSystem::FvpSystem(FvpSettings settings, FluidState fluid, double maxDeltaT, T
     hasDomain_ = settings_.hasDomain || fluid.hasDomain;
     domainMin_ = settings_.hasDomain ? settings_.domainMin : fluid.domainMin;
     domainMax_ = settings_.hasDomain ? settings_.domainMax : fluid.domainMax;
-    controllerDt_ = maxDeltaT_;
 
     const std::size_t n = at(particles_.size());
     for (std::size_t i = 0; i < n; ++i) {
@@ -187,18 +209,14 @@ void FvpSystem::setUpGroups() {
 }
 
 void FvpSystem::readState(const StateReader& state, double initialDeltaT) {
-    controllerDt_ = std::min(initialDeltaT, maxDeltaT_);
-    quietSteps_ = 0;
     if (state.has("fvp.timeStep.deltaT")) {
-        controllerDt_ = state.getReal("fvp.timeStep.deltaT");
-        quietSteps_ = static_cast<long>(state.getInt("fvp.timeStep.quietSteps"));
-        limitedBy_ = state.getString("fvp.timeStep.limitedBy");
+        controller_.restore(state.getReal("fvp.timeStep.deltaT"),
+                            static_cast<long>(state.getInt("fvp.timeStep.quietSteps")),
+                            state.getString("fvp.timeStep.limitedBy"));
     } else {
         // First start: the CFL of the initial velocities.
         buildNeighbours(f_->position);
-        const double rate = courantRate();
-        while (rate * controllerDt_ >= settings_.courant)
-            controllerDt_ *= 0.5;
+        controller_.start(initialDeltaT, courantRate());
     }
 }
 
@@ -212,13 +230,13 @@ void FvpSystem::writeState(StateWriter& state) const {
         state.put("particles.domain.min", std::span<const double>(lo));
         state.put("particles.domain.max", std::span<const double>(hi));
     }
-    state.put("fvp.timeStep.deltaT", controllerDt_);
-    state.put("fvp.timeStep.quietSteps", static_cast<std::int64_t>(quietSteps_));
-    state.put("fvp.timeStep.limitedBy", limitedBy_);
+    state.put("fvp.timeStep.deltaT", controller_.deltaT());
+    state.put("fvp.timeStep.quietSteps", static_cast<std::int64_t>(controller_.quietSteps()));
+    state.put("fvp.timeStep.limitedBy", controller_.limitedBy());
 }
 
 double FvpSystem::maxDeltaT(double t) const {
-    double dt = controllerDt_;
+    double dt = controller_.deltaT();
     for (const auto& m : motion_)
         if (m) {
             const double next = m->nextEvent(t);
@@ -287,20 +305,7 @@ void FvpSystem::detectSurface() {
     Label latticeNeighbours = kernel_->lattice().neighbours;
     std::span<const double> nDetect = n_;
     if (surfaceKernel_) {
-        nSurface.assign(n, 0.0);
-        const auto offsets = neighbours_.offsets();
-        const auto dist = neighbours_.distances();
-        const auto idx = neighbours_.indices();
-        const bool fvpParallel = useThreads(static_cast<long>(n));
-        FVP_OMP_PARALLEL_FOR
-        for (std::size_t i = 0; i < n; ++i) {
-            double s = 0.0;
-            if (enters(Sum::NumberDensity, f_->type[i]))
-                for (Label q = offsets[i]; q < offsets[i + 1]; ++q)
-                    if (enters(Sum::NumberDensity, f_->type[at(idx[at(q)])]))
-                        s += surfaceKernel_->weight(dist[at(q)]);
-            nSurface[i] = s;
-        }
+        numberDensityOver(neighbours_, f_->type, *surfaceKernel_, xStar_, nSurface);
         nDetect = nSurface;
         n0s = surfaceKernel_->n0();
         latticeNeighbours = surfaceKernel_->lattice().neighbours;
@@ -367,23 +372,8 @@ void FvpSystem::ppeSource(double dt, long corrector) {
     source_.assign(n, 0.0);
     const double n0 = kernel_->n0();
     const PpeSource kind = settings_.ppeSource;
-    // Number density on other positions, over the current pairs (PND and blend sources).
     auto densityOn = [&](std::span<const Vector> x, std::vector<double>& out) {
-        out.assign(n, 0.0);
-        const auto offsets = neighbours_.offsets();
-        const auto idx = neighbours_.indices();
-        const bool fvpParallel = useThreads(static_cast<long>(n));
-        FVP_OMP_PARALLEL_FOR
-        for (std::size_t i = 0; i < n; ++i) {
-            double s = 0.0;
-            if (enters(Sum::NumberDensity, f_->type[i]))
-                for (Label q = offsets[i]; q < offsets[i + 1]; ++q) {
-                    const std::size_t j = at(idx[at(q)]);
-                    if (enters(Sum::NumberDensity, f_->type[j]))
-                        s += kernel_->weight((x[j] - x[i]).norm());
-                }
-            out[i] = s;
-        }
+        numberDensityOver(neighbours_, f_->type, *kernel_, x, out);
     };
     switch (kind) {
     case PpeSource::DivPaper: {
@@ -742,24 +732,8 @@ double FvpSystem::courantRate() const {
 void FvpSystem::updateController(double dt) {
     const double rate = courantRate();
     report_.courant = rate * dt;
-    const double eps = settings_.courant;
-    if (rate * controllerDt_ >= eps) {
-        while (rate * controllerDt_ >= eps)
-            controllerDt_ *= 0.5;
-        quietSteps_ = 0;
-        limitedBy_ = "courant";
-    } else if (rate * 2.0 * controllerDt_ < 0.5 * eps && controllerDt_ < maxDeltaT_) {
-        if (++quietSteps_ >= settings_.recoverySteps) {
-            controllerDt_ = std::min(2.0 * controllerDt_, maxDeltaT_);
-            quietSteps_ = 0;
-            limitedBy_ = "recovery";
-        }
-    } else {
-        quietSteps_ = 0;
-        if (controllerDt_ >= maxDeltaT_)
-            limitedBy_ = "maxDeltaT";
-    }
-    report_.limitedBy = limitedBy_;
+    controller_.update(rate);
+    report_.limitedBy = controller_.limitedBy();
 }
 
 void FvpSystem::checkFinite(double t, long stepIndex) const {

@@ -39,6 +39,7 @@
 #include "libfvp/solver/FvpProvider.hpp"
 #include "libfvp/solver/FvpSettings.hpp"
 #include "libfvp/solver/SparseAssembly.hpp"
+#include "libfvp/solver/TimeStepControl.hpp"
 
 #include <memory>
 #include <string>
@@ -140,10 +141,7 @@ private:
     double maxDeltaT_;
     Timers* timers_;
 
-    // Controller (METHOD §6.2), part of the state.
-    double controllerDt_ = 0.0;
-    long quietSteps_ = 0;
-    std::string limitedBy_ = "initial";
+    CflController controller_; ///< METHOD §6.2, part of the state
 
     // Work arrays, reused every step.
     std::vector<Vector> xStart_, uStart_, xStar_, uStar_, uTilde_, accel_, visc_;

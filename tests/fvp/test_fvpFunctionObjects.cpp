@@ -13,6 +13,7 @@
 #include "libfvp/functionObjects/ColumnHeight.hpp"
 #include "libfvp/functionObjects/FluidStatistics.hpp"
 #include "libfvp/functionObjects/PressureProbes.hpp"
+#include "libfvp/functionObjects/SurfaceElevation.hpp"
 #include "libfvp/functionObjects/SurgeFront.hpp"
 #include "libfvp/functionObjects/WallForces.hpp"
 #include "libfvp/particles/ParticleType.hpp"
@@ -39,6 +40,7 @@ namespace fs = std::filesystem;
 using functionObjects::ColumnHeight;
 using functionObjects::FluidStatistics;
 using functionObjects::PressureProbes;
+using functionObjects::SurfaceElevation;
 using functionObjects::SurgeFront;
 using functionObjects::WallForces;
 
@@ -564,6 +566,122 @@ TEST(FvpFunctionObjects, BadInputIsRefused) {
                 EXPECT_EQ(e.location().keyPath, "functions." + o->name());
             }
         }
+    }
+}
+
+// -- surfaceElevation -----------------------------------------------------------------------------
+
+TEST(FvpFunctionObjects, SurfaceElevationIsTheTopCellOfTheBulkInTheBand) {
+    Particles ps;
+    column(ps, 20, 40);                                                    // top row at 39.5 dl
+    ps.add(Vector(0.0005, 0.06), ParticleType::Fluid, 0.1 * n0);           // spray above: not bulk
+    ps.add(Vector(0.0195, 0.07), ParticleType::Solid, n0);                 // not fluid
+    ps.add(Vector(0.0105, 0.0425), ParticleType::Fluid, n0);               // a crest at 10.5 dl
+    ps.add(Vector(0.0155, 0.0415), ParticleType::Fluid, 0.8 * n0 - 1e-12); // just not bulk
+    auto eta = [&](double x, double band, double reference, double bulk = 0.8) {
+        return SurfaceElevation::elevation(ps.x(), ps.type(), ps.n(), n0, bulk, x, band, dl,
+                                           reference);
+    };
+    // Still water of depth 40 dl: the top particle at 39.5 dl plus dl/2.
+    EXPECT_NEAR(eta(0.0, dl, 0.0), 0.04, 1e-15);
+    EXPECT_NEAR(eta(0.0, dl, 0.04), 0.0, 1e-15); // above the still depth
+    EXPECT_NEAR(eta(0.0195, dl, 0.04), 0.0, 1e-15);
+    EXPECT_NEAR(eta(0.0155, dl, 0.04), 0.0, 1e-15);
+    // The crest: in the band of x = 10.5 dl, not in that of 12.5 dl (2 dl away).
+    EXPECT_NEAR(eta(0.0105, dl, 0.04), 0.003, 1e-15);
+    EXPECT_NEAR(eta(0.0125, dl, 0.04), 0.0, 1e-15);
+    EXPECT_NEAR(eta(0.0125, 2.5 * dl, 0.04), 0.003, 1e-15); // a wider band reaches it
+    // A stricter bulk fraction drops the top row (0.9 n0) and the crest stays (n0).
+    EXPECT_NEAR(eta(0.0, dl, 0.04, 0.95), -dl, 1e-15);
+    EXPECT_NEAR(eta(0.0105, dl, 0.04, 0.95), 0.003, 1e-15);
+    // Outside the fluid: NaN.
+    EXPECT_TRUE(std::isnan(eta(0.5, dl, 0.0)));
+    EXPECT_TRUE(std::isnan(eta(-0.002, dl, 0.0)));
+}
+
+TEST(FvpFunctionObjects, SurfaceElevationWritesOneColumnPerProbe) {
+    Harness h("  eta: {type: surfaceElevation, surfaceElevation: {points: [0, 0.0195, 0.5], "
+              "reference: 0.04}}\n"
+              "  wide: {type: surfaceElevation, surfaceElevation: {points: [0.0005], band: "
+              "0.003}}\n");
+    ModelChoice choice;
+    FakeFluid m(choice, h.context);
+    damBreak(m); // 20 x 40 column, spray at x = 0.05 (not bulk), wall at x = -dl/2
+    auto objects = h.objects();
+    ASSERT_EQ(objects.size(), 2u);
+    for (auto& o : objects)
+        o->check(h.state(m, 0.0, 0));
+    for (auto& o : objects)
+        o->start(h.state(m, 0.0, 0));
+    // One step later: the fluid column x <= 2 dl rose by 2 mm (a crest at the left wall).
+    auto& x = m.fluid.set.get<Vector>(field::position);
+    const auto& type = m.fluid.type();
+    for (std::size_t i = 0; i < x.size(); ++i)
+        if (type[i] == code(ParticleType::Fluid) && x[i].x() < 2.0 * dl)
+            x[i].y() += 0.002;
+    for (auto& o : objects)
+        o->update(h.state(m, 0.01, 1));
+
+    const std::string text = slurp(h.dat("eta", "surfaceElevation.dat"));
+    EXPECT_NE(text.find("# surface elevation eta = max y + dl/2 - y_ref"), std::string::npos)
+        << text;
+    EXPECT_NE(text.find("|x - x_k| <= 0.001 m"), std::string::npos) << text; // 1 dl
+    EXPECT_NE(text.find("y_ref = 0.04 m"), std::string::npos) << text;
+    EXPECT_NE(text.find("eta_0 at x = 0, eta_1 at x = 0.0195, eta_2 at x = 0.5"), std::string::npos)
+        << text;
+    EXPECT_NE(text.find("eta_2 [m]"), std::string::npos) << text;
+    const auto r = rows(h.dat("eta", "surfaceElevation.dat"));
+    ASSERT_EQ(r.size(), 2u);
+    ASSERT_EQ(r[0].size(), 4u); // time, eta_0, eta_1, eta_2
+    EXPECT_NEAR(r[0][1], 0.0, 1e-12);
+    EXPECT_NEAR(r[0][2], 0.0, 1e-12);
+    EXPECT_TRUE(std::isnan(r[0][3])); // no fluid at x = 0.5
+    EXPECT_EQ(r[1][0], 0.01);
+    EXPECT_NEAR(r[1][1], 0.002, 1e-12);
+    EXPECT_NEAR(r[1][2], 0.0, 1e-12);
+
+    const std::string wideText = slurp(h.dat("wide", "surfaceElevation.dat"));
+    EXPECT_NE(wideText.find("|x - x_k| <= 0.003 m"), std::string::npos) << wideText;
+    const auto w = rows(h.dat("wide", "surfaceElevation.dat"));
+    ASSERT_EQ(w.size(), 2u);
+    ASSERT_EQ(w[0].size(), 2u);
+    EXPECT_NEAR(w[0][1], 0.04, 1e-12); // reference 0: the height above y = 0
+    EXPECT_NEAR(w[1][1], 0.042, 1e-12);
+}
+
+TEST(FvpFunctionObjects, SurfaceElevationRefusesBadInput) {
+    auto message = [](const std::string& functions) {
+        try {
+            const Harness h(functions);
+            (void)h.objects();
+        } catch (const Error& e) {
+            return std::string(e.what()) + " | " + e.paragraph();
+        }
+        return std::string("no error");
+    };
+    EXPECT_NE(message("  e: {type: surfaceElevation, surfaceElevation: {}}\n")
+                  .find("missing required entry 'points'"),
+              std::string::npos);
+    EXPECT_NE(message("  e: {type: surfaceElevation, surfaceElevation: {points: []}}\n")
+                  .find("surfaceElevation 'e': no probe positions"),
+              std::string::npos);
+    EXPECT_NE(message("  e: {type: surfaceElevation, surfaceElevation: {points: [0], band: 0}}\n")
+                  .find("'band' is out of range"),
+              std::string::npos);
+    EXPECT_NE(message("  e: {type: surfaceElevation, surfaceElevation: {points: [0], bulk: 1}}\n")
+                  .find("unknown entry 'bulk'"),
+              std::string::npos);
+    // A solver without the fluid.
+    Harness h("  e: {type: surfaceElevation, surfaceElevation: {points: [0]}}\n");
+    NoFluid m(h.context);
+    auto objects = h.objects();
+    try {
+        objects[0]->check(h.state(m, 0.0, 0));
+        ADD_FAILURE() << "surfaceElevation accepted a solver without fluid";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("function object 'e' needs the FVP fluid"),
+                  std::string::npos)
+            << e.what();
     }
 }
 

@@ -332,5 +332,123 @@ TEST(FvpGenerators, InitialParticlesRoundTripThroughAStateFile) {
     EXPECT_EQ(set.field("group").info.type, FieldType::Int32);
 }
 
+// -- fluidBlock with a surface profile ------------------------------------------------------------
+
+/// A fluidBlock 20 x 10 cells (dl = 1 mm) with the surface block `surface` (YAML flow map).
+std::string surfaceBlock(const std::string& surface) {
+    return "generators:\n  water:\n    type: fluidBlock\n    fluidBlock: { min: [0, 0], max: "
+           "[0.02, 0.01], surface: " +
+           surface + " }\n";
+}
+
+TEST(FvpGenerators, FluidBlockSurfaceFillsTheCellsBelowTheProfile) {
+    // y_top(x) = 0.01 + 0.003 cos(2 pi x / 0.04): a crest at x = 0, a trough at x = 0.02 (the
+    // first sloshing mode of a tank of length 0.02, lambda = 2 L).
+    const double A = 0.003, lambda = 0.04, pi = std::acos(-1.0);
+    const Scene s = generate(surfaceBlock("{ amplitude: 0.003, wavelength: 0.04 }"));
+    std::map<long, long> perColumn, topRow;
+    for (const auto& p : s.particles) {
+        EXPECT_EQ(p.type, code(ParticleType::Fluid));
+        EXPECT_EQ(p.group, -1);
+        const long i = cellIndex(p.position.x()), j = cellIndex(p.position.y());
+        ASSERT_GE(i, 0);
+        ASSERT_LT(i, 20);
+        ASSERT_GE(j, 0);
+        ++perColumn[i];
+        topRow[i] = std::max(topRow[i], j);
+        // Strictly below the profile at the cell centre.
+        EXPECT_LT(p.position.y(), 0.01 + A * std::cos(2.0 * pi * p.position.x() / lambda));
+    }
+    ASSERT_EQ(perColumn.size(), 20u);
+    long total = 0;
+    for (long i = 0; i < 20; ++i) {
+        // Whole columns from the floor up to the last centre below the profile.
+        const double top =
+            0.01 + A * std::cos(2.0 * pi * (static_cast<double>(i) + 0.5) * dl / lambda);
+        const long expected = std::lround(std::ceil(top / dl - 0.5));
+        EXPECT_EQ(perColumn[i], expected) << "column " << i;
+        EXPECT_EQ(topRow[i], expected - 1) << "column " << i;
+        total += expected;
+    }
+    EXPECT_EQ(s.particles.size(), static_cast<std::size_t>(total));
+    // The crest column reaches 0.01 + 0.003 * 0.9969 = 12.99 mm: 13 cells; the trough 7.
+    EXPECT_EQ(perColumn[0], 13);
+    EXPECT_EQ(perColumn[19], 7);
+    // Antisymmetric about the middle (cos(pi - a) = -cos a): the volume is the box's.
+    EXPECT_EQ(total, 200);
+    // Rows outer, x inner, as the plain box: the first row is complete and in x order.
+    for (std::size_t n = 0; n < 20; ++n) {
+        EXPECT_NEAR(s.particles[n].position.x(), (static_cast<double>(n) + 0.5) * dl, eps);
+        EXPECT_NEAR(s.particles[n].position.y(), 0.5 * dl, eps);
+    }
+    EXPECT_EQ(firstParticleOverlap(s.particles, 0.999 * dl).first, -1);
+
+    // phase pi: the trough at x = 0.
+    const Scene flipped =
+        generate(surfaceBlock("{ amplitude: 0.003, wavelength: 0.04, phase: 3.141592653589793 }"));
+    std::map<long, long> flippedColumn;
+    for (const auto& p : flipped.particles)
+        ++flippedColumn[cellIndex(p.position.x())];
+    EXPECT_EQ(flippedColumn[0], 7);
+    EXPECT_EQ(flippedColumn[19], 13);
+
+    // A = 0 is the plain box, particle for particle.
+    const Scene flat = generate(surfaceBlock("{ amplitude: 0, wavelength: 0.04 }"));
+    const Scene box = generate("generators:\n  water:\n    type: fluidBlock\n    fluidBlock: "
+                               "{ min: [0, 0], max: [0.02, 0.01] }\n");
+    ASSERT_EQ(flat.particles.size(), 200u);
+    ASSERT_EQ(box.particles.size(), 200u);
+    for (std::size_t n = 0; n < 200; ++n)
+        EXPECT_EQ(flat.particles[n].position, box.particles[n].position) << n;
+
+    // A short wavelength on a box that does not start at 0: x is measured from min.x.
+    const Scene shifted = generate(
+        "generators:\n  water:\n    type: fluidBlock\n    fluidBlock: { min: [0.1, 0.2], max: "
+        "[0.104, 0.21], velocity: [0, 0.5], surface: { amplitude: 0.002, wavelength: 0.004 } }\n");
+    std::map<long, long> shiftedColumn;
+    for (const auto& p : shifted.particles) {
+        EXPECT_EQ(p.velocity, Vector(0.0, 0.5));
+        ++shiftedColumn[std::lround((p.position.x() - 0.1) / dl - 0.5)];
+    }
+    // top = 0.21 + 0.002 cos(2 pi (i + 1/2) / 4): 0.2114, 0.2086, 0.2086, 0.2114 -> 11, 9, 9, 11.
+    EXPECT_EQ(shiftedColumn, (std::map<long, long>{{0, 11}, {1, 9}, {2, 9}, {3, 11}}));
+}
+
+TEST(FvpGenerators, FluidBlockSurfaceIsValidated) {
+    // A = half the depth (0.005 m) or more is refused, at the amplitude.
+    const std::string deep = inputError(surfaceBlock("{ amplitude: 0.005, wavelength: 0.04 }"));
+    EXPECT_NE(deep.find("the surface amplitude A = 0.005 m is not below half the depth "
+                        "(max.y - min.y)/2 = 0.005 m"),
+              std::string::npos)
+        << deep;
+    EXPECT_NE(deep.find("use A < 0.005 m"), std::string::npos) << deep;
+    EXPECT_EQ(inputError(surfaceBlock("{ amplitude: 0.0049, wavelength: 0.04 }")), "");
+    // lambda > 0 and A >= 0.
+    const std::string zero = inputError(surfaceBlock("{ amplitude: 0.001, wavelength: 0 }"));
+    EXPECT_NE(zero.find("value 0 of 'wavelength' is out of range: must be > 0"), std::string::npos)
+        << zero;
+    EXPECT_NE(inputError(surfaceBlock("{ amplitude: 0.001, wavelength: -0.04 }"))
+                  .find("'wavelength' is out of range"),
+              std::string::npos);
+    EXPECT_NE(inputError(surfaceBlock("{ amplitude: -0.001, wavelength: 0.04 }"))
+                  .find("'amplitude' is out of range: must be >= 0"),
+              std::string::npos);
+    // Both amplitude and wavelength are needed; unknown entries are refused.
+    const std::string noLambda = inputError(surfaceBlock("{ amplitude: 0.001 }"));
+    EXPECT_NE(noLambda.find("the surface profile needs 'wavelength'"), std::string::npos)
+        << noLambda;
+    EXPECT_NE(inputError(surfaceBlock("{ wavelength: 0.04 }")).find("needs 'amplitude'"),
+              std::string::npos);
+    EXPECT_NE(inputError(surfaceBlock("{ amplitude: 0.001, wavelength: 0.04, wavenumber: 1 }"))
+                  .find("unknown entry 'wavenumber'"),
+              std::string::npos);
+    // The box must still be whole cells.
+    EXPECT_NE(inputError("generators:\n  water:\n    type: fluidBlock\n    fluidBlock: { min: [0, "
+                         "0], max: [0.0205, 0.01], surface: { amplitude: 0.001, wavelength: 0.04 "
+                         "} }\n")
+                  .find("not a whole number of particle spacings"),
+              std::string::npos);
+}
+
 } // namespace
 } // namespace fvp

@@ -1,9 +1,32 @@
 # Every tutorial shortened (label tutorials); the full runs are the tutorials' own Allrun.
+set(tutorial_path "PATH=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}:$ENV{PATH}")
+
 add_test(NAME tutorial.dem.cylinderCollapse
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}/tutorials/dem/cylinderCollapse
             LAYERS=6 ENSEMBLE=2 END_TIME=0.05
             collapse.png results.md layers6/VTK/layers6.pvd layers6/postProcessing/centroid/-1/centroid.dat
             layers6/ensemble/centroid.dat)
 set_tests_properties(tutorial.dem.cylinderCollapse PROPERTIES LABELS tutorials TIMEOUT 600)
-set_tests_properties(tutorial.dem.cylinderCollapse PROPERTIES
-    ENVIRONMENT "PATH=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}:$ENV{PATH}")
+set_tests_properties(tutorial.dem.cylinderCollapse PROPERTIES ENVIRONMENT "${tutorial_path}")
+
+# FVP tutorials: a few hundredths of a second each (< 60 s on 2 cores with OMP_NUM_THREADS=1).
+add_test(NAME tutorial.fvp.hydrostaticTank
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}/tutorials/fvp/hydrostaticTank
+            END_TIME=0.02
+            log.particleGen log.fvpFlow 0/state.fvp VTK/case.pvd
+            postProcessing/bottom/0/pressureProbes.dat postProcessing/walls/0/wallForces.dat
+            postProcessing/fluid/0/fluidStatistics.dat)
+add_test(NAME tutorial.fvp.damBreak
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}/tutorials/fvp/damBreak
+            CASES=mm2 RESOLUTIONS=20 END_TIME=0.03
+            damBreak_mm2.png results.md mm2-20/log.fvpFlow mm2-20/VTK/mm2-20.pvd
+            mm2-20/postProcessing/front/0/surgeFront.dat mm2-20/postProcessing/height/0/columnHeight.dat)
+add_test(NAME tutorial.fvp.damBreakPlate
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}/tutorials/fvp/damBreakPlate
+            END_TIME=0.02
+            short/front.png short/log.fvpFlow short/VTK/short.pvd
+            short/postProcessing/front/0/surgeFront.dat short/postProcessing/height/0/columnHeight.dat
+            short/postProcessing/probes/0/pressureProbes.dat short/postProcessing/walls/0/wallForces.dat
+            short/postProcessing/fluid/0/fluidStatistics.dat)
+set_tests_properties(tutorial.fvp.hydrostaticTank tutorial.fvp.damBreak tutorial.fvp.damBreakPlate
+    PROPERTIES LABELS tutorials TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=1;${tutorial_path}")

@@ -5,7 +5,8 @@ damBreak_<case>.png and results.md.
 Metrics (README §1.1; issue 4 item 6):
   front   RMS of (Z_sim - Z_exp) / Z_exp at the tabulated points with 0.8 <= T <= 3.3, without a
           shift and with the best single shift dT in [0, 0.3] added to the simulated times (the
-          hand-lifted gate delays the experimental front); tolerance 5 % with the shift.
+          hand-lifted gate delays the experimental front); tolerance 5 % with the shift
+          (Martin & Moyce), 10 % for Koshizuka & Oka (README §1.2).
   height  mean and max |H_sim - H_exp| at the tabulated points with tau <= 2.5 (mean <= 0.02).
 T = n t sqrt(g/a) for the front, tau = t sqrt(g/a) for the height (no n), H = eta / (n^2 a).
 
@@ -38,7 +39,7 @@ CASES = {
                 extra=["martin_moyce_n2_1_front_trixi_digitised.csv"],
                 height="martin_moyce_n2_1_height.csv"),
     "ko": dict(title="Koshizuka & Oka (1996), $n^2 = 2$, L = 0.146 m",
-               front=["koshizuka_oka_1996_front.csv"], extra=[], height=None),
+               front=["koshizuka_oka_1996_front.csv"], extra=[], height=None, tolerance=0.10),
 }
 FRONT_TOL, HEIGHT_TOL = 0.05, 0.02
 
@@ -125,7 +126,7 @@ def main():
                 axf.plot(T + shift, Z, "--", color=line.get_color(), lw=0.8,
                          label=f"  shifted by dT = {shift:.3f}")
             axh.plot(tau, H, "-", color=line.get_color(), label=f"OpenFVP a/dl = {res}")
-            ok_front = np.isfinite(rms_shift) and rms_shift <= FRONT_TOL
+            ok_front = np.isfinite(rms_shift) and rms_shift <= spec.get("tolerance", FRONT_TOL)
             ok_height = (not spec["height"]) or (np.isfinite(hmean) and hmean <= HEIGHT_TOL)
             failed |= not (ok_front and ok_height)
             rows.append((c, res, rms0, shift, rms_shift, hmean, hmax, ok_front and ok_height))
@@ -146,7 +147,7 @@ def main():
 
     with open(os.path.join(here, "results.md"), "w") as out:
         out.write("| case | a/dl | front RMS, no shift | best shift dT | front RMS, shifted "
-                  "(<= 5 %) | height mean abs diff (<= 0.02) | height max abs diff | pass |\n")
+                  "(<= 5 %; ko <= 10 %) | height mean abs diff (<= 0.02) | height max abs diff | pass |\n")
         out.write("|---|---|---|---|---|---|---|---|\n")
         for c, res, rms0, shift, rms, hmean, hmax, ok in rows:
             out.write(f"| {c} | {res} | {100 * rms0:.1f} % | {shift:.3f} | {100 * rms:.1f} % | "
