@@ -9,11 +9,13 @@
 //   b = band (default 1 dl, the particle spacing), dl/2 the half cell above the top particle
 //   (a block of still water of depth h on the floor y = 0 gives max y_i = h - dl/2, so
 //   eta = h - y_ref) and y_ref = reference (the still depth; default 0: eta is the height
-//   above y = 0). NaN while no bulk particle is in the band.
-//   Note: the top row of a free surface has n ~ 0.64 n0 at r_e = 3.1 dl (METHOD §5.1) and is
-//   not bulk at beta = 0.8 away from walls, so there eta reads about one dl low; next to a wall
-//   that rises above the water the wall particles fill the top row's stencil and it counts.
-//   The period and the amplitude of an oscillation are unaffected by a constant offset.
+//   above y = 0). NaN while no bulk particle is in the band; that includes the start time of a
+//   run from particleGen's state, whose number density stays 0 until the first step.
+//   Note: at r_e = 3.1 dl the top row of a free surface has n ~ 0.64 n0 on the lattice
+//   (METHOD §5.1; ~0.73 n0 once the surface rows have settled), and 0.8-0.9 n0 next to a wall
+//   that rises above the water. With the default beta = 0.8 the top row is not bulk in the open
+//   (eta reads about one dl low there) and flickers at a wall (eta jumps by dl); beta = 0.5
+//   counts the whole top row and still leaves isolated drops out (tutorials/fvp/standingWave).
 //
 // Usage (system/controlDict.yaml)
 //     functions:

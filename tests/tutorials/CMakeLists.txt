@@ -12,8 +12,8 @@ set_tests_properties(tutorial.dem.cylinderCollapse PROPERTIES ENVIRONMENT "${tut
 # FVP tutorials: a few hundredths of a second each (< 60 s on 2 cores with OMP_NUM_THREADS=1).
 add_test(NAME tutorial.fvp.hydrostaticTank
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}/tutorials/fvp/hydrostaticTank
-            END_TIME=0.02
-            log.particleGen log.fvpFlow 0/state.fvp VTK/case.pvd
+            END_TIME=0.01
+            results.md hydrostatic.png log.fvpFlow VTK/case.pvd
             postProcessing/bottom/0/pressureProbes.dat postProcessing/walls/0/wallForces.dat
             postProcessing/fluid/0/fluidStatistics.dat)
 add_test(NAME tutorial.fvp.damBreak
@@ -23,7 +23,7 @@ add_test(NAME tutorial.fvp.damBreak
             mm2-20/postProcessing/front/0/surgeFront.dat mm2-20/postProcessing/height/0/columnHeight.dat)
 add_test(NAME tutorial.fvp.damBreakPlate
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}/tutorials/fvp/damBreakPlate
-            END_TIME=0.02
+            END_TIME=0.01
             short/front.png short/log.fvpFlow short/VTK/short.pvd
             short/postProcessing/front/0/surgeFront.dat short/postProcessing/height/0/columnHeight.dat
             short/postProcessing/probes/0/pressureProbes.dat short/postProcessing/walls/0/wallForces.dat

@@ -10,10 +10,13 @@ T = 0.60979 s (the CSV's row; recomputed below with g = 9.81 m/s^2).
 
 Measurement (primary, the check): eta(t) at the left wall (surfaceElevation `elevation`,
 eta_0: the column of particles next to x = 0). Zero crossings of eta - c with a hysteresis of
-a quarter of the signal's standard deviation (a crossing counts once the signal has gone past
--/+ that margin, so particle-scale jumps do not add crossings), the crossing time by linear
-interpolation; c is the mean of eta over the whole half periods between the first and the last
-crossing (iterated from the record's mean). T_zc = 2 (t_last - t_first) / (crossings - 1). A
+half the signal's standard deviation (a crossing counts once the signal has gone past -/+ that
+margin, so particle-scale jumps of the top particle do not add crossings; a sine has std
+A/sqrt(2)), the crossing time by linear interpolation; c is the mean of eta over the whole half
+periods between the first and the last crossing (iterated from the record's mean).
+T_zc = 2 (t_last - t_first) / (crossings - 1), over every crossing of the record. Also reported
+(not checked): the same without the first half period (crossings 2, 3, ...), which leaves out
+the start-up transient of the released lattice. A
 damped-sine fit
     eta = c + exp(-gamma t) (a cos omega t + b sin omega t)
 (least squares, Levenberg-Marquardt from the zero-crossing estimate) gives a second period, the
@@ -119,7 +122,7 @@ def zero_crossing_period(t, eta):
     tc = np.array([])
     for _ in range(5):
         y = eta - c
-        tc = crossings(t, y, 0.25 * y.std())
+        tc = crossings(t, y, 0.5 * y.std())
         if len(tc) < 2:
             return float("nan"), c, tc
         inside = (t >= tc[0]) & (t <= tc[-1])
@@ -181,7 +184,12 @@ def wall_time(case):
 def measure(t, eta, omega0):
     T, c, tc = zero_crossing_period(t, eta)
     fit = fit_damped_sine(t, eta, 2.0 * np.pi / T if np.isfinite(T) else omega0)
-    return dict(T=T, offset=c, crossings=tc, periods=max(len(tc) - 1, 0) / 2.0, fit=fit)
+    if len(tc) < 3:  # less than a period: no fit worth reporting
+        fit = {key: float("nan") for key in fit}
+    # Without the first half period (the start-up transient).
+    late = 2.0 * (tc[-1] - tc[1]) / (len(tc) - 2) if len(tc) > 2 else float("nan")
+    return dict(T=T, offset=c, crossings=tc, periods=max(len(tc) - 1, 0) / 2.0, fit=fit,
+                late=late, latePeriods=max(len(tc) - 2, 0) / 2.0)
 
 
 def analyse(case, res, omega0):
@@ -270,32 +278,40 @@ def main():
              f"omega = {omega0:.5f} rad/s, **T = {T0:.5f} s** "
              f"(fluid_standing_wave_frequency.csv: {Tcsv:.5f} s). Tolerance (the check): the "
              "left-wall zero-crossing period within 2 % over at least 2 periods.", "",
-             "| h/dl | dl [mm] | periods seen | T left wall [s] | error | T right wall [s] | "
-             "error | T sine fit, left [s] | error | T mode 1 [s] | error | T sine fit, mode 1 "
-             "[s] | error | gamma/omega (mode 1) | a_1 fit [mm] | steps | wall time [s] | "
-             "within 2 % |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| h/dl | dl [mm] | periods seen | T, zero crossings of eta at the left wall [s] | "
+             "error | within 2 % |",
+             "|---|---|---|---|---|---|"]
+    diag = ["", "Diagnostics (not checked):", "",
+            "| h/dl | T left, sine fit [s] | error | T left, without the 1st half period [s] | "
+            "error | T right wall [s] | error | T mode 1 [s] | error | T mode 1, sine fit [s] | "
+            "error | T mode 1, without the 1st half period [s] | error | gamma/omega (mode 1) | "
+            "a_1 fit [mm] | steps | wall time [s] |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in runs:
         le, ri, m1 = r["left"], r["right"], r["mode1"]
         e_l = le["T"] / T0 - 1.0
         passed = bool(np.isfinite(e_l) and abs(e_l) <= TOLERANCE and le["periods"] >= MIN_PERIODS)
         ok &= passed
+        lines.append(f"| {r['res']} | {1e3 * r['dl']:.2f} | {le['periods']:.1f} | {le['T']:.5f} | "
+                     f"{pct(le['T'], T0)} | {'yes' if passed else '**no**'} |")
         if m1 is not None:
             mode = (f"{m1['T']:.5f} | {pct(m1['T'], T0)} | {m1['fit']['period']:.5f} | "
-                    f"{pct(m1['fit']['period'], T0)} | "
-                    f"{m1['fit']['gamma'] / m1['fit']['omega']:.4f} | "
+                    f"{pct(m1['fit']['period'], T0)} | {m1['late']:.5f} | "
+                    f"{pct(m1['late'], T0)} | {m1['fit']['gamma'] / m1['fit']['omega']:.4f} | "
                     f"{1e3 * m1['fit']['amplitude']:.2f}")
         else:
-            mode = "- | - | - | - | - | -"
-        lines.append(
-            f"| {r['res']} | {1e3 * r['dl']:.2f} | {le['periods']:.1f} | {le['T']:.5f} | "
-            f"{pct(le['T'], T0)} | {ri['T']:.5f} | {pct(ri['T'], T0)} | "
-            f"{le['fit']['period']:.5f} | {pct(le['fit']['period'], T0)} | {mode} | "
-            f"{r['steps']} | {r['wall']:.0f} | {'yes' if passed else '**no**'} |")
-    lines += ["", "T left/right wall: zero crossings of eta at the wall (surfaceElevation, band "
-              "1 dl); periods seen: (crossings - 1)/2, the check needs 2. Mode 1: a_1(t) = (2/13) "
-              "sum_k eta_k cos(pi x_k/L) over the 13 profile stations. gamma/omega: the fitted "
-              "damping ratio. Wall time from log.fvpFlow."]
+            mode = "- | - | - | - | - | - | - | -"
+        diag.append(
+            f"| {r['res']} | {le['fit']['period']:.5f} | {pct(le['fit']['period'], T0)} | "
+            f"{le['late']:.5f} | {pct(le['late'], T0)} | {ri['T']:.5f} | {pct(ri['T'], T0)} | "
+            f"{mode} | {r['steps']} | {r['wall']:.0f} |")
+    lines += diag
+    lines += ["", "Zero crossings with a hysteresis of half the signal's standard deviation; "
+              "periods seen: (crossings - 1)/2, the check needs 2. Right wall: eta_2, the same "
+              "way. Mode 1: a_1(t) = (2/13) sum_k eta_k cos(pi x_k/L) over the 13 profile "
+              "stations. Without the 1st half period: crossings 2, 3, ... (the start-up "
+              "transient left out). gamma/omega: the fitted damping ratio. Wall time from "
+              "log.fvpFlow."]
     text = "\n".join(lines) + "\n"
     with open(os.path.join(here, "results.md"), "w") as f:
         f.write(text)

@@ -4,9 +4,11 @@
 # its dry side (METHOD §5.4).
 startTime: 0
 spacing: 1.0e-3
-# The domain's top is the tank top: plate particles above it are removed (METHOD §5.4); fluid
-# leaving it would stop the run (no splash reaches it in 0.6 s, see README.md).
-domain: { min: [-0.004, -0.004], max: [0.264, 0.26] }
+# Fluid leaving the domain stops the run, boundary particles leaving it are removed. The run-up
+# at the right wall climbs to y = 0.41 m at t = 0.47 s and spills over the wall's top (0.26 m) at
+# t = 0.53 s, so the domain is taller than the tank (0.5 m) and reaches past the right wall
+# (0.30 m); the plate's particles are removed at its top, not at the tank top (README.md).
+domain: { min: [-0.004, -0.004], max: [0.30, 0.5] }
 generators:
   water:
     type: fluidBlock
