@@ -4,11 +4,13 @@
 # its dry side (METHOD §5.4).
 startTime: 0
 spacing: 1.0e-3
-# Fluid leaving the domain stops the run, boundary particles leaving it are removed. The run-up
-# at the right wall climbs to y = 0.41 m at t = 0.47 s and spills over the wall's top (0.26 m) at
-# t = 0.53 s, so the domain is taller than the tank (0.5 m) and reaches past the right wall
-# (0.30 m); the plate's particles are removed at its top, not at the tank top (README.md).
-domain: { min: [-0.004, -0.004], max: [0.30, 0.5] }
+# Fluid leaving the domain stops the run, boundary particles leaving it are removed. The tank's
+# top is open and the splash does not stay in it: the run-up at the right wall climbs to
+# y = 0.41 m (t = 0.47 s), water spills over the right wall's top from t = 0.53 s and spray flies
+# over the left wall's top (at y = 0.29 m, t = 0.56 s). So the domain reaches well above and
+# beside the tank; the plate's particles are removed at its top (0.5 m), not at the tank top
+# (README.md).
+domain: { min: [-0.1, -0.1], max: [0.36, 0.5] }
 generators:
   water:
     type: fluidBlock
