@@ -183,9 +183,11 @@ def wall_time(case):
 
 def measure(t, eta, omega0):
     T, c, tc = zero_crossing_period(t, eta)
-    fit = fit_damped_sine(t, eta, 2.0 * np.pi / T if np.isfinite(T) else omega0)
-    if len(tc) < 3:  # less than a period: no fit worth reporting
-        fit = {key: float("nan") for key in fit}
+    if len(tc) >= 3:
+        fit = fit_damped_sine(t, eta, 2.0 * np.pi / T)
+    else:  # less than a period: no fit worth reporting
+        fit = {key: float("nan") for key in ("offset", "amplitude", "omega", "gamma", "period",
+                                             "rms")}
     # Without the first half period (the start-up transient).
     late = 2.0 * (tc[-1] - tc[1]) / (len(tc) - 2) if len(tc) > 2 else float("nan")
     return dict(T=T, offset=c, crossings=tc, periods=max(len(tc) - 1, 0) / 2.0, fit=fit,
@@ -194,7 +196,7 @@ def measure(t, eta, omega0):
 
 def analyse(case, res, omega0):
     names, data = elevation(case)
-    if data is None or len(data) < 10:
+    if data is None or len(data) < 3:
         print(f"plotStandingWave: no elevation series in {case}; skipped")
         return None
     data = data[data[:, 0] > 0.0]
@@ -205,7 +207,7 @@ def analyse(case, res, omega0):
     out["right"] = measure(t, out["eta"][2], omega0)
     out["mode1"] = None
     pnames, pdata = elevation(case, "profile")
-    if pdata is not None and len(pdata) >= 10:
+    if pdata is not None and len(pdata) >= 3:
         pdata = pdata[pdata[:, 0] > 0.0]
         cols = [n for n in pnames if n.startswith("eta_")]
         n = len(cols)
