@@ -6,8 +6,8 @@ against t, written to <case>/front.png.
 
 x_f is the surge front of the bulk fluid measured from the left wall (surgeFront, n >= 0.8 n0),
 eta the height of the bulk fluid next to the left wall (columnHeight). The plate starts at t = 0,
-so the gap under it is 2 m/s * t high: the column leaves through it, not all at once as in the
-classical dam break. There is no experiment for this fluid-only case (the paper's headline is
+so the gap under it is 2 m/s * t high (the plate is out of the water at t = 0.06 s): the column
+leaves through it, not all at once as in the classical dam break. There is no experiment for this fluid-only case (the paper's headline is
 the case with cylinders), so the plot shows the run alone with the geometry for scale.
 """
 import glob
@@ -62,13 +62,12 @@ def main():
     axf.legend(fontsize=8, loc="lower right")
 
     axh.plot(th, eta, "-", label=r"residual height $\eta$ at the left wall")
-    gap = np.clip(PLATE_SPEED * th, 0, None)
-    axh.plot(th, np.minimum(gap, 0.14), ":", color="0.5", lw=1,
-             label="gap under the plate (2 m/s t)")
+    axh.plot(th, PLATE_SPEED * np.clip(th, 0, None), ":", color="0.5", lw=1,
+             label="plate's lower edge, 2 m/s t")
     axh.axhline(COLUMN_H, color="k", ls="--", lw=1, label="initial height 0.12 m")
     axh.set_xlabel("t (s)")
     axh.set_ylabel(r"$\eta$ (m)")
-    axh.set_ylim(0, 0.15)
+    axh.set_ylim(0, 0.15)  # clips the plate's edge, out of the water from t = 0.06 s
     axh.grid(alpha=0.3)
     axh.legend(fontsize=8, loc="upper right")
     fig.suptitle("Dam break released by a plate pulled up at 2 m/s (no experimental reference)")
