@@ -546,7 +546,6 @@ void FvpSystem::solveVelocity(double dt, double t, long stepIndex) {
     const auto idx = neighbours_.indices();
     rhs_.resize(m);
     sol_.resize(m);
-    report_.viscousIterations = 0;
     for (int d = 0; d < dim; ++d) {
         {
             auto scope = timed(timers_, "assembly");
