@@ -2,6 +2,7 @@
 
 #include "libcore/io/StateFile.hpp"
 #include "libcore/particles/ParticleSet.hpp"
+#include "libfvp/solver/FvpProvider.hpp"
 
 namespace fvp {
 
@@ -11,9 +12,8 @@ ParticleSet initialParticleSet(const Scene& scene) {
     auto& velocity = set.add<Vector>(field::velocity, "m/s", {}, "velocity", Vector::Zero());
     auto& pressure = set.add<double>(field::pressure, "Pa", {}, "pressure", 0.0);
     auto& type = set.add<std::int32_t>(field::type, "-", {}, "ParticleType code", 0);
-    // "group" is fvpField::group of libfvp/solver/FvpProvider.hpp.
-    auto& group =
-        set.add<std::int32_t>("group", "-", {}, "index into particles.groups, -1: none", -1);
+    auto& group = set.add<std::int32_t>(fvpField::group, "-", {},
+                                        "index into particles.groups, -1: none", -1);
     auto& bodyId =
         set.add<std::int64_t>(field::bodyId, "-", {}, "owning body, -1: none", std::int64_t{-1});
     set.resize(static_cast<Label>(scene.particles.size()));

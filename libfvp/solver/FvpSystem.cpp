@@ -254,8 +254,6 @@ bool FvpSystem::moves(Label i) const {
 
 void FvpSystem::moveBoundaries(double t, double dt) {
     const std::size_t n = at(particles_.size());
-    const double inactive = static_cast<double>(ParticleType::Inactive);
-    (void)inactive;
     for (std::size_t i = 0; i < n; ++i) {
         const std::int32_t g = f_->group[i];
         if (!isPrescribedType(f_->type[i]))
@@ -623,8 +621,10 @@ void FvpSystem::collide() {
     const double e = settings_.collisionRestitution;
     const auto offsets = neighbours_.offsets();
     const auto idx = neighbours_.indices();
-    std::vector<Vector> u0(f_->velocity);
-    std::vector<Vector> x0(f_->position);
+    // Old values from the step's work arrays (no allocation in the step loop).
+    const std::vector<Vector>& u0 = uStar_; // = velocities before the collision pass
+    collisionX_.assign(f_->position.begin(), f_->position.end());
+    const std::vector<Vector>& x0 = collisionX_;
     Label count = 0;
     for (std::size_t i = 0; i < n; ++i) {
         if (f_->type[i] != static_cast<std::int32_t>(ParticleType::Fluid))

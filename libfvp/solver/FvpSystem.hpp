@@ -147,6 +147,7 @@ private:
     std::vector<Vector> xStart_, uStart_, xStar_, uStar_, uTilde_, accel_, visc_;
     std::vector<double> rho_, mu_, w_, a_, c_, n_, source_, diag_, nStart_;
     std::vector<std::uint8_t> active_, surface_, unknown_;
+    std::vector<Vector> collisionX_;          ///< positions before the collision pass
     std::vector<double> gradientPressure_;    ///< p with the dummy extrapolation
     std::vector<std::int32_t> gradientTypes_; ///< types with dummy entering grad p
     CellList cells_;

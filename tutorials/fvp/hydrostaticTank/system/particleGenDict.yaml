@@ -2,7 +2,7 @@
 # 1 wall + 2 dummy layers, dl = 1 mm.
 startTime: 0
 spacing: 1.0e-3
-domain: { min: [-0.004, -0.004], max: [0.064, 0.2] }
+domain: { min: [-0.008, -0.008], max: [0.068, 0.2] }   # holds 3 layers up to dl = 2 mm
 generators:
   water:
     type: fluidBlock
