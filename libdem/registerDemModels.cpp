@@ -17,6 +17,7 @@
 #include "libdem/functionObjects/WallArrival.hpp"
 #include "libdem/preprocessing/BoxPacking.hpp"
 #include "libdem/preprocessing/CylinderLayers.hpp"
+#include "libdem/preprocessing/Disc.hpp"
 #include "libdem/solver/DemSolver.hpp"
 
 namespace fvp {
@@ -60,6 +61,7 @@ void registerDemModels() {
     auto& generators = SceneGenerator::Factory::instance();
     generators.add<dem::CylinderLayers>("cylinderLayers");
     generators.add<dem::BoxPacking>("boxPacking");
+    generators.add<dem::Disc>("disc");
 }
 
 } // namespace fvp

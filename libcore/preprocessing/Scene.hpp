@@ -34,6 +34,8 @@ struct ParticleSpec {
     std::int32_t type = 0;
     std::int32_t group = -1;  ///< index into Scene::groups for boundary particles, -1 otherwise
     std::int64_t bodyId = -1; ///< owning body for solid particles, -1 otherwise
+    Vector normal = Vector::Zero(); ///< boundary particles: unit face normal into the fluid
+    std::int32_t origin = -1;       ///< index of the generator that made it (set by particleGen)
 };
 
 struct Box {

@@ -6,6 +6,13 @@
 
 namespace fvp::dem {
 
+namespace {
+// The body fields of the coupled solver (libcoupling CoupledSystem.hpp), in column order.
+constexpr const char* splitFields[] = {"fluidPressureForce", "fluidViscousForce",
+                                       "contactForceMean",   "gravityForce",
+                                       "fluidTorque",        "contactTorqueMean"};
+} // namespace
+
 ParameterSchema BodyForces::schema() {
     ParameterSchema s("bodyForces");
     s.realList("bodies")
@@ -45,13 +52,37 @@ void BodyForces::execute(const RunState& state) {
                 index_.push_back(found);
             }
         }
+        split_ = dem.bodies().has(splitFields[0]);
+        std::vector<DatColumn> columns{
+            {"bodyId", ""}, {"Fx", "N/m"}, {"Fy", "N/m"}, {"torque", "N"}};
+        if (split_)
+            for (const char* c : {"pressureFx", "pressureFy", "viscousFx", "viscousFy",
+                                  "contactMeanFx", "contactMeanFy", "gravityFx", "gravityFy"})
+                columns.push_back({c, "N/m"});
+        if (split_)
+            for (const char* c : {"fluidTorque", "contactMeanTorque"})
+                columns.push_back({c, "N"});
         file_ = std::make_unique<DatFile>(
-            outputDir(state) / "bodyForces.dat", "contact force and torque per body (long table)",
-            std::vector<DatColumn>{{"bodyId", ""}, {"Fx", "N/m"}, {"Fy", "N/m"}, {"torque", "N"}});
+            outputDir(state) / "bodyForces.dat",
+            split_ ? "forces and torques per body: last DEM sub-step contact, fluid pressure and "
+                     "viscous, step-mean contact, weight (long table)"
+                   : "contact force and torque per body (long table)",
+            std::move(columns));
     }
-    for (std::size_t i : index_)
-        file_->write(state.time, {static_cast<double>(f.bodyId[i]), f.force[i].x(), f.force[i].y(),
-                                  f.torque[i]});
+    std::vector<double> row;
+    for (std::size_t i : index_) {
+        row = {static_cast<double>(f.bodyId[i]), f.force[i].x(), f.force[i].y(), f.torque[i]};
+        if (split_) {
+            for (int k = 0; k < 4; ++k) {
+                const Vector& v = dem.bodies().get<Vector>(splitFields[k])[i];
+                row.push_back(v.x());
+                row.push_back(v.y());
+            }
+            for (int k = 4; k < 6; ++k)
+                row.push_back(dem.bodies().get<double>(splitFields[k])[i]);
+        }
+        file_->write(state.time, row);
+    }
 }
 
 } // namespace fvp::dem

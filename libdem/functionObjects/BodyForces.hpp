@@ -15,7 +15,10 @@
 //         bodyForces: { bodies: [0, 12] }      # bodyIds; default all bodies
 //
 // Output: postProcessing/<name>/<startTime>/bodyForces.dat, columns bodyId, Fx, Fy (N/m),
-// torque (N).
+// torque (N). In the coupled solver (fvpDemFlow) also the split of the step's forces (METHOD §7,
+// libcoupling/solver/CoupledSystem.hpp): pressureFx/Fy and viscousFx/Fy of the fluid,
+// contactMeanFx/Fy (the DEM impulse of the step / dt), gravityFx/Fy (M g), fluidTorque and
+// contactMeanTorque.
 #pragma once
 
 #include "libcore/functionObjects/FunctionObject.hpp"
@@ -39,6 +42,7 @@ private:
     std::vector<double> ids_; ///< chosen bodyIds (empty: all)
     std::vector<std::size_t> index_;
     std::unique_ptr<DatFile> file_;
+    bool split_ = false; ///< the coupled solver's force split is available
 };
 
 } // namespace fvp::dem

@@ -660,14 +660,22 @@ void DemSystem::sumForces() {
     }
 }
 
+void DemSystem::setInertia(Label i, double inertia) {
+    FVP_CHECK(i >= 0 && i < size() && inertia > 0.0 && std::isfinite(inertia),
+              InternalError(fmt::format("DemSystem::setInertia({}, {})", i, inertia)));
+    f_.inertia[static_cast<std::size_t>(i)] = inertia;
+    invInertia_[static_cast<std::size_t>(i)] = 1.0 / inertia;
+}
+
 void DemSystem::integrate(double t, double h, long step) {
     const auto n = static_cast<std::int64_t>(size());
+    const Vector zero = Vector::Zero();
     // A bad body marks its slot; the first one is found after the (maybe parallel) loop.
     bad_.assign(static_cast<std::size_t>(n), 0);
     const double maxDisp2 = maxOver(n, n >= parallelThreshold_, [&](std::int64_t b) {
         const auto i = static_cast<std::size_t>(b);
         // Symplectic Euler, eqs. 40–43: velocities first, positions with the new velocities.
-        f_.velocity[i] += h * (invMass_[i] * f_.force[i] + gravity_);
+        f_.velocity[i] += h * (invMass_[i] * f_.force[i] + (gravityInLoop_ ? gravity_ : zero));
         f_.angularVelocity[i] += h * invInertia_[i] * f_.torque[i];
         f_.position[i] += h * f_.velocity[i];
         f_.angle[i] += h * f_.angularVelocity[i];

@@ -110,10 +110,18 @@ public:
     /// used in error messages.
     void advance(double t, double dt, long step = 0);
 
+    /// Coupled mode (METHOD §10.7): gravity and fluid forces are already in the body velocities
+    /// the PMS projection hands over, so the sub-steps integrate contact forces only.
+    void setGravityInLoop(bool on) { gravityInLoop_ = on; }
+    bool gravityInLoop() const { return gravityInLoop_; }
+    /// Replace the inertia of body i (kg m) by the coupling's convention (METHOD §9 item 3).
+    void setInertia(Label i, double inertia);
+
     // -- access ------------------------------------------------------------------------------
     const ParticleSet& bodies() const { return bodies_; }
     ParticleSet& bodies() { return bodies_; }
     const BodyFields& fields() const { return f_; }
+    BodyFields& fields() { return f_; }
     Label size() const { return bodies_.size(); }
     const std::vector<Wall>& walls() const { return walls_; }
     Label wallIndex(const std::string& name) const; ///< -1 if unknown
@@ -124,6 +132,7 @@ public:
     double timeStep() const { return dtDem_; }
     const Vector& gravity() const { return gravity_; }
     double referenceMass() const { return law_->setup().referenceMass; }
+    const BodyMassModel& massModel() const { return massModel_; }
 
     /// Active contacts of the last sub-step in the canonical order.
     std::vector<ContactInfo> contacts() const;
@@ -182,6 +191,7 @@ private:
     double dtDem_; ///< s
     long maxSubSteps_;
     Vector gravity_;
+    bool gravityInLoop_ = true;
     double skinFraction_;
     Label parallelThreshold_;
     Vector domainMin_, domainMax_;

@@ -16,6 +16,9 @@ ParticleSet initialParticleSet(const Scene& scene) {
                                         "index into particles.groups, -1: none", -1);
     auto& bodyId =
         set.add<std::int64_t>(field::bodyId, "-", {}, "owning body, -1: none", std::int64_t{-1});
+    auto& normal =
+        set.add<Vector>(fvpField::faceNormal, "-", {},
+                        "wall/plate face normal into the fluid, 0: none", Vector::Zero());
     set.resize(static_cast<Label>(scene.particles.size()));
     for (std::size_t i = 0; i < scene.particles.size(); ++i) {
         const ParticleSpec& p = scene.particles[i];
@@ -25,6 +28,7 @@ ParticleSet initialParticleSet(const Scene& scene) {
         type[i] = p.type;
         group[i] = p.group;
         bodyId[i] = p.bodyId;
+        normal[i] = p.normal;
     }
     return set;
 }

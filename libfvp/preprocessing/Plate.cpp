@@ -40,6 +40,7 @@ void Plate::generate(Scene& scene) const {
             p.type = static_cast<std::int32_t>(k < wallLayers_ ? ParticleType::Plate
                                                                : ParticleType::Dummy);
             p.group = group;
+            p.normal = Vector(-side_, 0.0); // the fluid is on the other side of x
             scene.particles.push_back(p);
         }
 }

@@ -52,11 +52,17 @@ void Tank::generate(Scene& scene) const {
         return static_cast<std::int32_t>(ring < wallLayers_ ? ParticleType::Wall
                                                             : ParticleType::Dummy);
     };
+    // The face normal points into the tank: towards its inside along each axis on which the
+    // particle lies outside the fluid box (diagonal at the corners).
     auto add = [&](double x, double y, long ring, std::int32_t group) {
         ParticleSpec p;
         p.position = Vector(x, y);
         p.type = typeOf(ring);
         p.group = group;
+        const Vector inward((x < min_.x() ? 1.0 : 0.0) - (x > max_.x() ? 1.0 : 0.0),
+                            (y < min_.y() ? 1.0 : 0.0) - (y > max_.y() ? 1.0 : 0.0));
+        if (inward.norm() > 0.0)
+            p.normal = inward.normalized();
         scene.particles.push_back(p);
     };
     // Centre of the cell `k` cells from `line`: outward (-1: towards smaller coordinates).

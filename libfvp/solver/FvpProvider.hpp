@@ -13,6 +13,8 @@
 //   bodyId         int64   -      owning body of solid particles, -1 otherwise
 //   numberDensity  real    1      n_i on the last positions of the step (METHOD §2.2)
 //   freeSurface    int32   -      1 where particle i was a Dirichlet (p = 0) particle
+//   faceNormal     vector  -      unit normal of a wall/plate particle's face into the fluid,
+//                                 written by the generators (zero: derived from the dummies)
 #pragma once
 
 #include "libcore/util/Types.hpp"
@@ -31,6 +33,7 @@ namespace fvpField {
 inline constexpr const char* group = "group";
 inline constexpr const char* numberDensity = "numberDensity";
 inline constexpr const char* freeSurface = "freeSurface";
+inline constexpr const char* faceNormal = "faceNormal";
 } // namespace fvpField
 
 /// Constants of the fluid discretisation.

@@ -109,6 +109,12 @@ ParameterSchema FvpSettings::schemesSchema() {
     ppe->boolean("clipNegative")
         .defaultValue(true)
         .doc("set negative pressures to 0 after the solve (METHOD §4.1)");
+    ppe->boolean("dummyUnknowns")
+        .defaultValue(false)
+        .doc("dummy particles are PPE unknowns and enter div u, the PPE and grad p like wall "
+             "particles (never free surface), so that a wall-adjacent particle's velocity "
+             "divergence and Laplacian see the same full boundary stencil (false: METHOD §5.3, "
+             "the wall row only)");
     s.dict("ppe", ppe).doc("pressure Poisson equation");
     auto surface = sub("freeSurface");
     surface->real("beta").defaultValue(0.97).range(0.5, 1.0).doc(
@@ -205,6 +211,7 @@ FvpSettings FvpSettings::fromValues(ParameterValues properties, ParameterValues 
     s.ppeGamma = ppe.real("gamma");
     s.compressibility = ppe.real("compressibility");
     s.clipNegative = ppe.boolean("clipNegative");
+    s.dummyUnknowns = ppe.boolean("dummyUnknowns");
     const auto& surface = schemes.dict("freeSurface");
     s.beta = surface.real("beta");
     if (surface.isSet("kernel")) {

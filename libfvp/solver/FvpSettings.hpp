@@ -82,6 +82,7 @@ struct FvpSettings {
     double ppeGamma = 0.01;     ///< gamma of pnd / blend, 1
     double compressibility = 0; ///< alpha_c, 1/Pa
     bool clipNegative = true;
+    bool dummyUnknowns = false;    ///< dummies enter the pressure sums as wall particles
     bool dummyPressure = false;    ///< dummy particles carry p_W + rho g.(r_D - r_W) in grad p
     double beta = 0.97;            ///< free surface: n_i < beta n0
     bool hasSurfaceKernel = false; ///< a separate kernel for the surface number density

@@ -82,6 +82,7 @@ struct FvpSystem::Fields {
     std::vector<double>& numberDensity;
     std::vector<std::int32_t>& freeSurface;
     std::vector<double>& pressureGuess;
+    std::vector<Vector>& faceNormal;
 
     static Fields add(ParticleSet& p) {
         const FieldFlags output{true, true};
@@ -97,6 +98,8 @@ struct FvpSystem::Fields {
             p.add<std::int32_t>(fvpField::freeSurface, "-", output, "1 on the free surface"),
             p.add<double>("pressureGuess", "Pa", restartOnly,
                           "unclipped pressure: initial guess of the next solve"),
+            p.add<Vector>(fvpField::faceNormal, "-", restartOnly,
+                          "wall/plate face normal into the fluid, 0: derived", Vector::Zero()),
         };
     }
 };
@@ -184,6 +187,12 @@ FvpSystem::FvpSystem(FvpSettings settings, FluidState fluid, double maxDeltaT, T
                                       i, f_->group[i], groups_.size()),
                           "particles/group", "regenerate the case with particleGen");
     }
+    if (settings_.dummyUnknowns && settings_.dummyPressure)
+        throw settings_.schemes.error(
+            "dummyPressure",
+            "dummyPressure (extrapolated dummy pressure) and ppe.dummyUnknowns (solved dummy "
+            "pressure) both set the dummies' pressure",
+            "choose one of them");
     setUpGroups();
     rho_.assign(n, settings_.density);
     mu_.assign(n, settings_.viscosity);
@@ -351,6 +360,18 @@ void FvpSystem::detectSurface() {
     report_.surfaceParticles = count;
 }
 
+void FvpSystem::setPressureTypes() {
+    // With ppe.dummyUnknowns the dummy layers are pressure particles like the wall row (their
+    // own free-surface flag stays 0: detectSurface looks at the true type).
+    pressureTypes_.assign(f_->type.begin(), f_->type.end());
+    if (!settings_.dummyUnknowns)
+        return;
+    const std::int32_t dummy = static_cast<std::int32_t>(ParticleType::Dummy);
+    for (std::int32_t& t : pressureTypes_)
+        if (t == dummy)
+            t = static_cast<std::int32_t>(ParticleType::Wall);
+}
+
 void FvpSystem::provisionalVelocity(double dt, std::span<const Vector> uStar) {
     const std::size_t n = at(particles_.size());
     uTilde_.resize(n);
@@ -358,15 +379,63 @@ void FvpSystem::provisionalVelocity(double dt, std::span<const Vector> uStar) {
     const Stencil st(neighbours_, w_, f_->type);
     if (settings_.viscosityTreatment != ViscosityTreatment::None && settings_.viscosity > 0.0)
         ops::viscousTerm(st, coeffs_, settings_.wallSlip, mu_, uStar, visc_);
+    boundaryNormals(normal_);
     for (std::size_t i = 0; i < n; ++i)
         uTilde_[i] = moves(static_cast<Label>(i))
                          ? Vector(uStart_[i] + dt * settings_.gravity + (dt / rho_[i]) * visc_[i])
-                         : f_->velocity[i];
+                         : normalVelocity(i);
+}
+
+void FvpSystem::boundaryNormals(std::vector<Vector>& out) const {
+    // n_i of a wall or plate particle, the unit normal of its face into the fluid: the one the
+    // generator wrote (faceNormal; exact also at the ends of a plate, where the fluid and the
+    // dummies lie to one side), else away from the w-weighted mean of the dummy particles of
+    // its own group (the layers behind the face, METHOD §5.3), else towards its moving
+    // neighbours. Zero when none exists. Boundary motion is a translation, so a written normal
+    // stays valid.
+    const std::size_t n = at(particles_.size());
+    out.assign(n, Vector::Zero());
+    const auto offsets = neighbours_.offsets();
+    const auto idx = neighbours_.indices();
+    const auto sep = neighbours_.separations();
+    const std::int32_t dummy = static_cast<std::int32_t>(ParticleType::Dummy);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (moves(static_cast<Label>(i)) || !isPrescribedType(f_->type[i]))
+            continue;
+        if (f_->faceNormal[i].squaredNorm() > 0.0) {
+            out[i] = f_->faceNormal[i].normalized();
+            continue;
+        }
+        if (f_->type[i] == dummy)
+            continue;
+        Vector behind = Vector::Zero(), towardsFluid = Vector::Zero();
+        for (Label q = offsets[i]; q < offsets[i + 1]; ++q) {
+            const std::size_t j = at(idx[at(q)]);
+            if (f_->type[j] == dummy && f_->group[j] == f_->group[i])
+                behind += w_[at(q)] * sep[at(q)];
+            else if (moves(static_cast<Label>(j)))
+                towardsFluid += w_[at(q)] * sep[at(q)];
+        }
+        const Vector dir = behind.norm() > 0.0 ? Vector(-behind) : towardsFluid;
+        const double norm = dir.norm();
+        if (norm > 0.0)
+            out[i] = dir / norm;
+    }
+}
+
+Vector FvpSystem::normalVelocity(std::size_t i) const {
+    // A wall moving along itself (the plate pulled up along its face, METHOD §5.4) does not
+    // push fluid: only the face-normal part of its velocity is a volume flux, so only that part
+    // enters the velocity-based PPE sources. The full velocity stays in the viscous terms
+    // (no-slip drag).
+    const Vector& u = f_->velocity[i];
+    const Vector& nf = normal_[i];
+    return u.dot(nf) * nf;
 }
 
 void FvpSystem::ppeSource(double dt, long corrector) {
     const std::size_t n = at(particles_.size());
-    const Stencil st(neighbours_, w_, f_->type);
+    const Stencil st(neighbours_, w_, pressureTypes_);
     source_.assign(n, 0.0);
     const double n0 = kernel_->n0();
     const PpeSource kind = settings_.ppeSource;
@@ -378,7 +447,7 @@ void FvpSystem::ppeSource(double dt, long corrector) {
         std::vector<Vector> u(uStart_);
         for (std::size_t i = 0; i < n; ++i)
             if (!moves(static_cast<Label>(i)))
-                u[i] = f_->velocity[i];
+                u[i] = normalVelocity(i);
         ops::divergence(st, coeffs_, u, source_);
         for (double& s : source_)
             s /= dt;
@@ -447,14 +516,14 @@ NumericalError FvpSystem::solverError(const char* system, const LinearSolveRepor
 
 void FvpSystem::solvePressure(double dt, double t, long stepIndex, long corrector) {
     const std::size_t n = at(particles_.size());
-    const Stencil st(neighbours_, w_, f_->type);
+    const Stencil st(neighbours_, w_, pressureTypes_);
     {
         auto scope = timed(timers_, "assembly");
         a_.resize(w_.size());
         ops::ppeCoefficients(st, coeffs_, rho_, a_);
         unknown_.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
-            const std::int32_t ty = f_->type[i];
+            const std::int32_t ty = pressureTypes_[i];
             unknown_[i] = (ty >= 0 && ty < numParticleTypes &&
                            traits(static_cast<ParticleType>(ty)).ppeUnknown && !surface_[i])
                               ? 1
@@ -500,7 +569,11 @@ void FvpSystem::solveVelocity(double dt, double t, long stepIndex) {
     accel_.resize(n);
     {
         auto scope = timed(timers_, "assembly");
-        if (settings_.dummyPressure) {
+        if (settings_.dummyUnknowns) {
+            const Stencil pst(neighbours_, w_, pressureTypes_);
+            ops::pressureAcceleration(pst, coeffs_, settings_.pressureGradient,
+                                      settings_.gradientDensity, f_->pressure, rho_, accel_);
+        } else if (settings_.dummyPressure) {
             extrapolateDummyPressure();
             const Stencil full(neighbours_, w_, gradientTypes_);
             ops::pressureAcceleration(full, coeffs_, settings_.pressureGradient,
@@ -668,7 +741,6 @@ void FvpSystem::computeBoundaryForces() {
     const std::size_t n = at(particles_.size());
     const auto offsets = neighbours_.offsets();
     const auto idx = neighbours_.indices();
-    const auto sep = neighbours_.separations();
     const double V = constants_.particleVolume;
     const double face = V / constants_.spacing; // dl^(d-1)
     const bool viscous =
@@ -678,19 +750,15 @@ void FvpSystem::computeBoundaryForces() {
         if (g < 0 || moves(static_cast<Label>(i)) ||
             f_->type[i] == static_cast<std::int32_t>(ParticleType::Inactive))
             continue;
-        Vector towardsFluid = Vector::Zero();
         Vector viscousForce = Vector::Zero();
-        for (Label q = offsets[i]; q < offsets[i + 1]; ++q) {
-            const std::size_t j = at(idx[at(q)]);
-            if (!moves(static_cast<Label>(j)))
-                continue;
-            towardsFluid += w_[at(q)] * sep[at(q)];
-            if (viscous)
-                viscousForce += V * c_[at(q)] * (f_->velocity[j] - f_->velocity[i]);
-        }
-        const double norm = towardsFluid.norm();
-        if (norm > 0.0 && enters(Sum::Pressure, f_->type[i]))
-            forces_[at(g)].pressure -= (f_->pressure[i] * face / norm) * towardsFluid;
+        if (viscous)
+            for (Label q = offsets[i]; q < offsets[i + 1]; ++q) {
+                const std::size_t j = at(idx[at(q)]);
+                if (moves(static_cast<Label>(j)))
+                    viscousForce += V * c_[at(q)] * (f_->velocity[j] - f_->velocity[i]);
+            }
+        if (enters(Sum::Pressure, f_->type[i]))
+            forces_[at(g)].pressure -= (f_->pressure[i] * face) * normal_[i];
         forces_[at(g)].viscous += viscousForce;
     }
 }
@@ -759,7 +827,22 @@ void FvpSystem::checkFinite(double t, long stepIndex) const {
     }
 }
 
+void FvpSystem::setDensities(std::span<const double> rho) {
+    FVP_CHECK(rho.size() == rho_.size(),
+              InternalError(fmt::format("FvpSystem::setDensities with {} values for {} particles",
+                                        rho.size(), rho_.size())));
+    for (std::size_t i = 0; i < rho.size(); ++i)
+        FVP_CHECK(rho[i] > 0.0 && std::isfinite(rho[i]),
+                  InternalError(fmt::format("density {} of particle {}", rho[i], i)));
+    rho_.assign(rho.begin(), rho.end());
+}
+
 void FvpSystem::advance(double t, double dt, long stepIndex) {
+    advanceFluid(t, dt, stepIndex);
+    finishStep(t, dt, stepIndex);
+}
+
+void FvpSystem::advanceFluid(double t, double dt, long stepIndex) {
     FVP_CHECK(dt > 0.0, InternalError("FvpSystem::advance with a non-positive step"));
     report_ = FvpStepReport{};
     report_.deltaT = dt;
@@ -780,6 +863,7 @@ void FvpSystem::advance(double t, double dt, long stepIndex) {
         {
             auto scope = timed(timers_, "assembly");
             detectSurface();
+            setPressureTypes();
             provisionalVelocity(dt, uStar_);
             ppeSource(dt, k);
         }
@@ -798,6 +882,13 @@ void FvpSystem::advance(double t, double dt, long stepIndex) {
         auto scope = timed(timers_, "forces");
         computeBoundaryForces();
     }
+}
+
+void FvpSystem::finishStep(double t, double dt, long stepIndex) {
+    const std::size_t n = at(particles_.size());
+    // The collision pass reads the velocities before it from uStar_: now those of the end of
+    // the step (solids: their rigid velocities from the coupling).
+    std::copy(f_->velocity.begin(), f_->velocity.end(), uStar_.begin());
     if (settings_.collision)
         collide();
     checkFinite(t + dt, stepIndex);

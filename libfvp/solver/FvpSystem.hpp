@@ -91,8 +91,27 @@ public:
 
     /// The step the controller accepts next (and no further than the next motion event).
     double maxDeltaT(double t) const;
-    /// One FVP step from t to t + dt.
+    /// One FVP step from t to t + dt: advanceFluid() then finishStep().
     void advance(double t, double dt, long stepIndex);
+
+    // -- the two halves of a step, for the coupling (METHOD §6.3-6.4) ---------------------------
+    /// The FVP stage: prescribed motion, PISO correctors; fluid particles take r^{n+1}, u^{n+1},
+    /// solid particles u** and r^n + dt u** (the coupling replaces both); boundary forces.
+    void advanceFluid(double t, double dt, long stepIndex);
+    /// The end of the step, after the solids have their rigid r^{n+1}, u^{n+1}: collision
+    /// limiter on fluid particles, finiteness and domain checks, the CFL rate for the next step.
+    void finishStep(double t, double dt, long stepIndex);
+
+    /// Per-particle density rho_i (kg/m^3): the fluid's by default; the coupling gives solid
+    /// particles their body's density (multiphase PPE, eq. 20).
+    void setDensities(std::span<const double> rho);
+    std::span<const double> densities() const { return rho_; }
+    /// Mutable particles for the coupling (solid positions and velocities only).
+    ParticleSet& mutableParticles() { return particles_; }
+    /// Of the last step: the pressure acceleration -grad p / rho of the last corrector (m/s^2)
+    /// and the velocities u^n at its start (m/s), per particle (for the body force split).
+    std::span<const Vector> pressureAcceleration() const { return accel_; }
+    std::span<const Vector> startVelocities() const { return uStart_; }
 
     const ParticleSet& particles() const { return particles_; }
     const FvpSettings& settings() const { return settings_; }
@@ -112,6 +131,7 @@ private:
     void moveBoundaries(double t, double dt);
     void buildNeighbours(std::span<const Vector> x);
     void detectSurface();
+    void setPressureTypes();
     void provisionalVelocity(double dt, std::span<const Vector> uStar);
     void ppeSource(double dt, long corrector);
     void solvePressure(double dt, double t, long stepIndex, long corrector);
@@ -119,6 +139,8 @@ private:
     void extrapolateDummyPressure();
     void collide();
     void computeBoundaryForces();
+    void boundaryNormals(std::vector<Vector>& out) const;
+    Vector normalVelocity(std::size_t i) const;
     double courantRate() const;
     void updateController(double dt);
     void checkFinite(double t, long stepIndex) const;
@@ -145,11 +167,13 @@ private:
 
     // Work arrays, reused every step.
     std::vector<Vector> xStart_, uStart_, xStar_, uStar_, uTilde_, accel_, visc_;
+    std::vector<Vector> normal_; ///< boundary particles' face normals (into the fluid)
     std::vector<double> rho_, mu_, w_, a_, c_, n_, source_, diag_, nStart_;
     std::vector<std::uint8_t> active_, surface_, unknown_;
     std::vector<Vector> collisionX_;          ///< positions before the collision pass
     std::vector<double> gradientPressure_;    ///< p with the dummy extrapolation
     std::vector<std::int32_t> gradientTypes_; ///< types with dummy entering grad p
+    std::vector<std::int32_t> pressureTypes_; ///< types seen by the pressure sums
     CellList cells_;
     NeighbourList neighbours_;
     UnknownMap pressureMap_, velocityMap_;

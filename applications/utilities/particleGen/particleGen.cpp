@@ -69,11 +69,17 @@ void perturb(fvp::Scene& scene, double amplitude, long seed) {
         return;
     std::mt19937_64 rng(static_cast<std::uint64_t>(seed) * 0x9E3779B97F4A7C15ull + 1);
     auto uniform = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+    std::vector<fvp::Vector> shift;
     for (auto& b : scene.bodies) {
         const double r = amplitude * std::sqrt(uniform());
         const double a = 2 * M_PI * uniform();
-        b.position += fvp::Vector(r * std::cos(a), r * std::sin(a));
+        shift.emplace_back(r * std::cos(a), r * std::sin(a));
+        b.position += shift.back();
     }
+    // A body's solid particles (bodyParticles) move with it.
+    for (auto& q : scene.particles)
+        if (q.bodyId >= 0 && static_cast<std::size_t>(q.bodyId) < shift.size())
+            q.position += shift[static_cast<std::size_t>(q.bodyId)];
 }
 
 /// "7200 fluid, 782 wall, 1576 dummy" (types that occur, in code order).
@@ -130,26 +136,30 @@ int main(int argc, char** argv) {
         scene.time = p.real("startTime");
         scene.domain = fvp::Box{p.dict("domain").vector("min"), p.dict("domain").vector("max")};
         scene.spacing = p.has("spacing") ? p.real("spacing") : 0.0;
-        // particleStart[k]: index of the first particle of generator k (k = n: the end).
-        std::vector<std::size_t> particleStart;
+        // Every particle remembers the generator that made it (a generator may also delete
+        // particles of earlier ones, e.g. bodyParticles the displaced fluid).
+        std::int32_t index = 0;
         for (const auto& choice : p.models("generators")) {
             const fvp::SceneGenerator::Context ctx{scene};
             auto g = fvp::SceneGenerator::Factory::instance().create(choice, ctx);
             const std::size_t before = scene.bodies.size(), beforeP = scene.particles.size();
-            particleStart.push_back(beforeP);
             g->generate(scene);
-            std::cout << fmt::format("generator {:<16} {:<16} {:>7} bodies {:>9} particles\n",
+            std::size_t made = 0;
+            for (auto& q : scene.particles)
+                if (q.origin < 0) {
+                    q.origin = index;
+                    ++made;
+                }
+            const std::size_t removed = beforeP + made - scene.particles.size();
+            std::cout << fmt::format("generator {:<16} {:<16} {:>7} bodies {:>9} particles{}\n",
                                      choice.instanceName, choice.type, scene.bodies.size() - before,
-                                     scene.particles.size() - beforeP);
+                                     made, removed ? fmt::format(" ({} removed)", removed) : "");
+            ++index;
         }
         // Geometry checks before anything is written.
         const auto& gens = p.models("generators");
-        particleStart.push_back(scene.particles.size());
         auto generatorOf = [&](std::size_t particle) { // index into gens
-            std::size_t k = 0;
-            while (particleStart[k + 1] <= particle)
-                ++k;
-            return k;
+            return static_cast<std::size_t>(scene.particles[particle].origin);
         };
         auto describe = [&](std::size_t i) {
             const auto& q = scene.particles[i];

@@ -1,0 +1,1 @@
+openfvp_add_application(fvpDemFlow SOURCES fvpDemFlow.cpp LIBS openfvp_appcommon)

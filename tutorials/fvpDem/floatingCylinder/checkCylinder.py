@@ -1,0 +1,105 @@
+#!/usr/bin/env python3
+"""Check the single-cylinder runs of Allrun (METHOD §13.3 item 4, issue 5 verification).
+
+rho < 1000 (floats): the draft (still level away from the body minus the body's lowest point),
+  averaged over the last third of the run, against Archimedes for the body's mass (the mass of
+  its particles, N rho_s dl^2) and the disc of diameter D: within one dl.
+rho = 1000 (neutral): the centre's largest displacement from its start stays below one dl.
+rho > 1000 (sinks): the body comes to rest on the floor (|u| < 1 % of the free-fall speed over
+  one diameter in the last tenth of the run) and its lowest point stays above the floor line
+  minus 1 % of D (no penetration).
+Writes results.md and floatingCylinder.png; with --strict a failed check exits 1.
+"""
+import argparse
+import math
+import os
+import sys
+
+import numpy as np
+
+D, DL, N = 0.02, 2.0e-3, 69
+RHO_W = 1000.0
+
+
+def table(path):
+    rows = [l.split() for l in open(path) if not l.startswith("#") and l.strip()]
+    return np.array([[float(v) for v in r] for r in rows])
+
+
+def latest(case, fo, name):
+    base = os.path.join(case, "postProcessing", fo)
+    times = sorted(os.listdir(base), key=float)
+    return np.vstack([table(os.path.join(base, t, name)) for t in times])
+
+
+def archimedes_draft(rho):
+    area = N * rho * DL * DL / RHO_W  # submerged area of the floating body, m^2
+    R = D / 2
+    seg = lambda h: R * R * math.acos((R - h) / R) - (R - h) * math.sqrt(max(2 * R * h - h * h, 0))
+    lo, hi = 0.0, D
+    for _ in range(100):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if seg(mid) < area else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--densities", default="500 1000 2700")
+    ap.add_argument("--strict", action="store_true")
+    a = ap.parse_args()
+    lines = ["# Single cylinder in still water (tutorials/fvpDem/floatingCylinder)", "",
+             f"D = {D} m = {D / DL:g} dl, {N} solid particles, dl = {DL} m.", "",
+             "| density kg/m^3 | check | value | target | result |", "|---|---|---|---|---|"]
+    ok = True
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for rho in a.densities.split():
+        case = f"rho{rho}"
+        c = latest(case, "body", "centroid.dat")
+        t, yc = c[:, 0], c[:, 2]
+        ax.plot(t, (yc - yc[0]) / DL, label=f"rho = {rho}")
+        r = float(rho)
+        tail = t >= t[-1] * 2 / 3
+        if r < RHO_W:
+            lev = latest(case, "level", "surfaceElevation.dat")
+            lt = lev[:, 0] >= t[-1] * 2 / 3
+            level = np.nanmean(lev[lt, 1:])
+            draft = level - (np.mean(yc[tail]) - D / 2)
+            target = archimedes_draft(r)
+            good = abs(draft - target) <= DL
+            lines.append(f"| {rho} | draft (last third) | {draft * 1e3:.2f} mm | "
+                         f"{target * 1e3:.2f} mm +- {DL * 1e3:g} mm (Archimedes) | "
+                         f"{'PASS' if good else 'FAIL'} |")
+        elif r == RHO_W:
+            drift = np.max(np.hypot(c[:, 1] - c[0, 1], yc - yc[0]))
+            good = drift <= DL
+            lines.append(f"| {rho} | max displacement | {drift * 1e3:.3f} mm | <= {DL * 1e3:g} mm"
+                         f" | {'PASS' if good else 'FAIL'} |")
+        else:
+            last = t >= t[-1] * 0.9
+            v = np.abs(np.gradient(yc, t))[last].max()
+            vref = math.sqrt(2 * 9.81 * D)
+            bottom = np.min(yc) - D / 2
+            good = v < 0.01 * vref and bottom > -0.01 * D
+            lines.append(f"| {rho} | resting speed (last tenth) | {v:.2e} m/s | < {0.01 * vref:.2e}"
+                         f" m/s | {'PASS' if v < 0.01 * vref else 'FAIL'} |")
+            lines.append(f"| {rho} | lowest point - floor | {bottom * 1e3:.3f} mm | > "
+                         f"{-0.01 * D * 1e3:.2f} mm | {'PASS' if bottom > -0.01 * D else 'FAIL'} |")
+        ok = ok and good
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("centre displacement y - y0 (dl)")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig("floatingCylinder.png", dpi=120)
+    open("results.md", "w").write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    if a.strict and not ok:
+        sys.exit(1)
+
+
+if __name__ == "__main__":
+    main()
