@@ -30,3 +30,20 @@ add_test(NAME tutorial.fvp.damBreakPlate
             short/postProcessing/fluid/0/fluidStatistics.dat)
 set_tests_properties(tutorial.fvp.hydrostaticTank tutorial.fvp.damBreak tutorial.fvp.damBreakPlate
     PROPERTIES LABELS tutorials TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=1;${tutorial_path}")
+
+# Coupled (fvpDemFlow) tutorials, shortened: a few hundred steps at dl = 2 mm.
+add_test(NAME tutorial.fvpDem.floatingCylinder
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}/tutorials/fvpDem/floatingCylinder
+            DENSITIES=500 END_TIME=0.02
+            results.md floatingCylinder.png rho500/log.fvpDemFlow rho500/VTK/rho500.pvd
+            rho500/postProcessing/body/0/centroid.dat rho500/postProcessing/forces/0/bodyForces.dat
+            rho500/postProcessing/level/0/surfaceElevation.dat)
+add_test(NAME tutorial.fvpDem.damBreakCylinders
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}/tutorials/fvpDem/damBreakCylinders
+            LAYERS=6 SPACING=2e-3 END_TIME=-0.99
+            results.md centroid.png snapshots_layers6.png
+            layers6-dem/log.fvpDemFlow layers6-nodem/log.fvpDemFlow layers6-dem/VTK/layers6-dem.pvd
+            layers6-dem/postProcessing/centroid/-1/centroid.dat
+            layers6-dem/postProcessing/forces/-1/bodyForces.dat)
+set_tests_properties(tutorial.fvpDem.floatingCylinder tutorial.fvpDem.damBreakCylinders
+    PROPERTIES LABELS tutorials TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=1;${tutorial_path}")
