@@ -192,8 +192,11 @@ TEST(BodyParticles, WithoutBodiesOrTwiceIsAnError) {
 TEST(CoupledSystem, BodyStaysRigidOnItsOffsets) {
     auto s = makeSystem(initialState(), 2700.0);
     const auto q0 = s->fluid().particles().get<Vector>(couplingField::bodyOffset);
-    run(*s, 0.0, 1, 30);
+    const double t10 = run(*s, 0.0, 1, 10);
+    const double early = s->rigidityError();
+    run(*s, t10, 11, 190); // 200 steps: rounding only, no drift
     EXPECT_LT(s->rigidityError(), 1e-16);
+    EXPECT_LE(s->rigidityError(), std::max(early, 1e-17) * 4.0);
     // The offsets are never touched, and the particles are exactly where the body puts them.
     EXPECT_TRUE(same(q0, s->fluid().particles().get<Vector>(couplingField::bodyOffset)));
     const auto& x = s->fluid().particles().get<Vector>(field::position);
