@@ -1,6 +1,7 @@
 #include "libfvp/operators/Operators.hpp"
 
 #include "libcore/error/Error.hpp"
+#include "libcore/util/OpenMP.hpp"
 #include "libfvp/kernel/Kernel.hpp"
 
 #include <Eigen/Dense>
@@ -70,7 +71,7 @@ Label gradientLoop(const Stencil& s, const OperatorCoefficients& c, std::span<co
     const Label n = s.size();
     Label fallbacks = 0;
     // Integer counts add associatively: the reduction is thread-count independent.
-#pragma omp parallel for schedule(static) reduction(+ : fallbacks)
+#pragma omp parallel for schedule(static) reduction(+ : fallbacks) if (useThreads(n))
     for (Label i = 0; i < n; ++i) {
         if (!in(i)) {
             out[at(i)] = Vector::Zero();
@@ -165,7 +166,7 @@ void pairWeights(const Kernel& kernel, const NeighbourList& neighbours, std::spa
     checkSize(w, neighbours.totalPairs(), "the pair-weight array");
     const std::span<const double> r = neighbours.distances();
     const auto pairs = static_cast<Label>(r.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (useThreads(pairs / 40))
     for (Label k = 0; k < pairs; ++k)
         w[at(k)] = kernel.weight(r[at(k)]);
 }
@@ -175,7 +176,7 @@ void numberDensity(const Stencil& s, std::span<double> n) {
     checkSize(n, np, "the number-density array");
     const Lists l(s);
     const Members in(s, Sum::NumberDensity);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (useThreads(np))
     for (Label i = 0; i < np; ++i) {
         double sum = 0.0;
         if (in(i))
@@ -218,7 +219,7 @@ void divergence(const Stencil& s, const OperatorCoefficients& c, std::span<const
     checkSize(div, n, "the divergence array");
     const Lists l(s);
     const Members in(s, Sum::Pressure);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (useThreads(n))
     for (Label i = 0; i < n; ++i) {
         double sum = 0.0;
         if (in(i)) {
@@ -240,7 +241,7 @@ void laplacian(const Stencil& s, const OperatorCoefficients& c, Sum set,
     checkSize(lap, n, "the Laplacian array");
     const Lists l(s);
     const Members in(s, set);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (useThreads(n))
     for (Label i = 0; i < n; ++i) {
         double sum = 0.0;
         if (in(i)) {
@@ -262,7 +263,7 @@ void ppeCoefficients(const Stencil& s, const OperatorCoefficients& c, std::span<
     checkSize(a, s.neighbours().totalPairs(), "the PPE coefficient array");
     const Lists l(s);
     const Members in(s, Sum::Pressure);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (useThreads(n))
     for (Label i = 0; i < n; ++i) {
         const bool inI = in(i);
         for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
@@ -281,7 +282,7 @@ void ppeOperator(const Stencil& s, const OperatorCoefficients& c, std::span<cons
     checkSize(out, n, "the PPE operator array");
     const Lists l(s);
     const Members in(s, Sum::Pressure);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (useThreads(n))
     for (Label i = 0; i < n; ++i) {
         double sum = 0.0;
         if (in(i)) {
@@ -304,7 +305,7 @@ void viscousCoefficients(const Stencil& s, const OperatorCoefficients& c, WallSl
     const Sum set = viscousSum(slip);
     const Lists l(s);
     const Members in(s, set);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (useThreads(n))
     for (Label i = 0; i < n; ++i) {
         const bool inI = in(i);
         for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
@@ -325,7 +326,7 @@ void viscousTerm(const Stencil& s, const OperatorCoefficients& c, WallSlip slip,
     const Sum set = viscousSum(slip);
     const Lists l(s);
     const Members in(s, set);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (useThreads(n))
     for (Label i = 0; i < n; ++i) {
         Vector sum = Vector::Zero();
         if (in(i)) {
@@ -348,7 +349,7 @@ void numberDensityRate(const Stencil& s, const Kernel& kernel, const OperatorCoe
     checkSize(rate, n, "the number-density-rate array");
     const Lists l(s);
     const Members in(s, Sum::NumberDensity);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (useThreads(n))
     for (Label i = 0; i < n; ++i) {
         double sum = 0.0;
         if (in(i)) {
