@@ -2,6 +2,6 @@
 # tiny coupled system (rigidity, restart and thread determinism, the checks of its input).
 file(GLOB coupling_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(couplingUnitTests ${coupling_test_sources})
-target_link_libraries(couplingUnitTests PRIVATE OpenFVP::coupling GTest::gtest GTest::gtest_main
+target_link_libraries(couplingUnitTests PRIVATE OpenFVP::coupling openfvp_testsupport GTest::gtest GTest::gtest_main
                       openfvp_warnings)
 gtest_discover_tests(couplingUnitTests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

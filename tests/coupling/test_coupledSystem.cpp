@@ -20,6 +20,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "ThreadCount.hpp"
+
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -208,25 +210,7 @@ TEST(CoupledSystem, BodyStaysRigidOnItsOffsets) {
     EXPECT_LT(bf.velocity[0].y(), 0.0);
 }
 
-class ThreadCount {
-public:
-    explicit ThreadCount(int n) {
-#ifdef _OPENMP
-        saved_ = omp_get_max_threads();
-        omp_set_num_threads(n);
-#else
-        (void)n;
-#endif
-    }
-    ~ThreadCount() {
-#ifdef _OPENMP
-        omp_set_num_threads(saved_);
-#endif
-    }
-
-private:
-    int saved_ = 1;
-};
+using test::ThreadCount;
 
 TEST(CoupledSystem, OneAndTwoThreadsAreBitwiseIdentical) {
     const StateReader initial = initialState(0.03);

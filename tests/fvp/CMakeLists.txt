@@ -1,6 +1,6 @@
 # libfvp unit tests: every tests/fvp/*.cpp goes into one GoogleTest executable, label "unit".
 file(GLOB fvp_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(fvpUnitTests ${fvp_test_sources})
-target_link_libraries(fvpUnitTests PRIVATE OpenFVP::fvp GTest::gtest GTest::gtest_main
+target_link_libraries(fvpUnitTests PRIVATE OpenFVP::fvp openfvp_testsupport GTest::gtest GTest::gtest_main
                       openfvp_warnings)
 gtest_discover_tests(fvpUnitTests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

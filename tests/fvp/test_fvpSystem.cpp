@@ -26,6 +26,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "ThreadCount.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -408,25 +410,7 @@ double run(FvpSystem& s, double t, long firstStep, long steps) {
     return t;
 }
 
-class ThreadCount {
-public:
-    explicit ThreadCount(int n) {
-#ifdef _OPENMP
-        saved_ = omp_get_max_threads();
-        omp_set_num_threads(n);
-#else
-        (void)n;
-#endif
-    }
-    ~ThreadCount() {
-#ifdef _OPENMP
-        omp_set_num_threads(saved_);
-#endif
-    }
-
-private:
-    int saved_ = 1;
-};
+using test::ThreadCount;
 
 constexpr long nSteps = 6;
 
