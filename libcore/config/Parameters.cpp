@@ -46,7 +46,8 @@ std::string kindPlaceholder(const ParameterSpec& s) {
     case ParamKind::RealList:
         return "[<real>, ...]";
     case ParamKind::WordList:
-        return "[<word>, ...]";
+        return s.optionList().empty() ? "[<word>, ...]"
+                                      : "[" + join(s.optionList(), "|") + ", ...]";
     case ParamKind::Dict:
         return "{ ... }";
     case ParamKind::Model:
@@ -289,6 +290,11 @@ void readEntryValue(const ParameterSpec& spec, const Dictionary& d, std::optiona
     }
     case ParamKind::WordList: {
         std::vector<std::string> v = d.as<std::vector<std::string>>();
+        if (spec.lengthValue() > 0 && v.size() != spec.lengthValue())
+            throw d.error(fmt::format("'{}' needs {} values, found {}", spec.name(),
+                                      spec.lengthValue(), v.size()),
+                          fmt::format("write {} words in brackets: {}", spec.lengthValue(),
+                                      kindPlaceholder(spec)));
         if (d.isSequence())
             for (std::size_t i = 0; i < v.size(); ++i)
                 checkOption(v[i], d.element(i));

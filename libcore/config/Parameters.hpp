@@ -95,7 +95,7 @@ public:
         options_ = std::move(opts);
         return *this;
     }
-    /// For Real/Integer/RealList: required length (RealList) — 0 means any.
+    /// For RealList/WordList: required length — 0 means any.
     ParameterSpec& length(std::size_t n) {
         length_ = n;
         return *this;

@@ -39,6 +39,10 @@ CellList::CellCoords CellList::coordsOfPoint(const Vector& x) const {
 }
 
 void CellList::build(std::span<const Vector> positions, double cellSize) {
+    build(positions, cellSize, PeriodicBox{});
+}
+
+void CellList::build(std::span<const Vector> positions, double cellSize, const PeriodicBox& box) {
     FVP_CHECK(std::isfinite(cellSize) && cellSize > 0.0,
               Error(fmt::format("cell list: the cell size {} m is not a positive finite length",
                                 cellSize),
@@ -47,6 +51,8 @@ void CellList::build(std::span<const Vector> positions, double cellSize) {
 
     const std::size_t n = positions.size();
     cellSize_ = cellSize;
+    box_ = box;
+    cellWidth_.fill(cellSize);
     cellOfParticle_.resize(n);
     sorted_.resize(n);
 
@@ -73,6 +79,24 @@ void CellList::build(std::span<const Vector> positions, double cellSize) {
             lo[k] = std::min(lo[k], x[k]);
             hi[k] = std::max(hi[k], x[k]);
         }
+        if (box.any() && !box.holds(x)) [[unlikely]]
+            throw Error(fmt::format("cell list: particle {} at {} lies outside the periodic box "
+                                    "{} to {}",
+                                    i, formatPoint(x), formatPoint(box.min()),
+                                    formatPoint(box.max())),
+                        "CellList::build",
+                        "wrap positions into the box on periodic axes (PeriodicBox::wrap) "
+                        "before building the cell list");
+    }
+    // Periodic axes: the grid is the period itself, whole cells of width L / n >= h.
+    std::array<bool, dim> periodicAxis{};
+    for (int k = 0; k < dim; ++k) {
+        const auto ku = static_cast<std::size_t>(k);
+        if (!box.periodic(k))
+            continue;
+        periodicAxis[ku] = true;
+        lo[k] = box.min()[k];
+        hi[k] = box.max()[k];
     }
 
     // 2. Grid dimensions, checked in floating point before anything can overflow.
@@ -80,8 +104,11 @@ void CellList::build(std::span<const Vector> positions, double cellSize) {
     double totalCells = 1.0;
     std::array<double, dim> perAxis{};
     for (int k = 0; k < dim; ++k) {
-        const double cells = std::max(1.0, std::ceil((hi[k] - lo[k]) / cellSize));
-        perAxis[static_cast<std::size_t>(k)] = cells;
+        const auto ku = static_cast<std::size_t>(k);
+        const double extent = hi[k] - lo[k];
+        const double cells = periodicAxis[ku] ? std::max(1.0, std::floor(extent / cellSize))
+                                              : std::max(1.0, std::ceil(extent / cellSize));
+        perAxis[ku] = cells;
         totalCells *= cells;
     }
     if (!(totalCells <= maxCells)) {
@@ -99,6 +126,8 @@ void CellList::build(std::span<const Vector> positions, double cellSize) {
     for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
         cellsPerAxis_[k] = static_cast<Label>(perAxis[k]);
         numCells_ *= cellsPerAxis_[k];
+        if (periodicAxis[k])
+            cellWidth_[k] = (hi[static_cast<int>(k)] - lo[static_cast<int>(k)]) / perAxis[k];
     }
 
     // 3. Cell of every particle (independent per particle).

@@ -9,6 +9,13 @@
 //   upper face of the box go to the last cell. Cells are numbered row-major with the x axis
 //   fastest: cell = c_0 + n_0 (c_1 + n_1 c_2 ...).
 //
+//   Periodic axes (an optional PeriodicBox): along a periodic axis k the grid is the period
+//   [box.min_k, box.max_k) itself, cut into n_k = max(1, floor(L_k / h)) cells of width
+//   L_k / n_k >= h (so the cells tile the period exactly and a +/-1 cell stencil that wraps
+//   around from cell n_k - 1 to cell 0 still covers the radius h). Every position must lie in
+//   [box.min_k, box.max_k] on a periodic axis (wrap them first, PeriodicBox::wrap); other axes
+//   use the bounding box as above.
+//
 //   After build(), the particles of every cell form one contiguous range of sortedIndices(),
 //   ordered by original index; the whole array is the permutation that orders particles by cell
 //   (sortedOrder(), newToOld for ParticleSet::reorder). Reordering the particles by cell
@@ -23,6 +30,7 @@
 //   grows.
 #pragma once
 
+#include "libcore/neighbour/PeriodicBox.hpp"
 #include "libcore/util/Types.hpp"
 
 #include <array>
@@ -42,12 +50,22 @@ public:
     /// position is not finite, or if the dense grid would have more than 4 N + 10^6 cells
     /// (particles spread over a domain far too large for the cell size).
     void build(std::span<const Vector> positions, double cellSize);
+    /// The same with periodic axes: throws fvp::Error also if a position lies outside the box
+    /// on a periodic axis.
+    void build(std::span<const Vector> positions, double cellSize, const PeriodicBox& box);
 
     /// Number of particles binned by the last build().
     Label size() const { return static_cast<Label>(cellOfParticle_.size()); }
 
-    /// Cell side h (m).
+    /// Cell side h (m) asked for: every cell is at least this wide (exactly this on
+    /// non-periodic axes, L_k / n_k >= h on periodic ones).
     double cellSize() const { return cellSize_; }
+
+    /// Width of the cells along one axis (m).
+    double cellWidth(int axis) const { return cellWidth_[static_cast<std::size_t>(axis)]; }
+
+    /// The periodic box of the last build (no periodic axis unless one was given).
+    const PeriodicBox& periodicBox() const { return box_; }
 
     /// Lower corner of the grid (the lower corner of the bounding box of the points), m.
     const Vector& origin() const { return origin_; }
@@ -75,10 +93,10 @@ public:
     /// Integer coordinates of the cell containing x (clamped to the grid).
     CellCoords coordsOfPoint(const Vector& x) const;
 
-    /// Continuous grid coordinate (x_k - xmin_k) / h of x along one axis; its floor, clamped
-    /// to [0, cellsPerAxis(axis) - 1], is the cell coordinate.
+    /// Continuous grid coordinate (x_k - xmin_k) / w_k of x along one axis (w_k the cell
+    /// width); its floor, clamped to [0, cellsPerAxis(axis) - 1], is the cell coordinate.
     double gridCoordinate(const Vector& x, int axis) const {
-        return (x[axis] - origin_[axis]) / cellSize_;
+        return (x[axis] - origin_[axis]) / cellWidth_[static_cast<std::size_t>(axis)];
     }
 
     /// Integer coordinates of a cell index.
@@ -127,8 +145,10 @@ public:
     std::vector<Label> sortedOrder() const { return sorted_; }
 
 private:
-    double cellSize_ = 1.0;          ///< m
-    Vector origin_ = Vector::Zero(); ///< m
+    double cellSize_ = 1.0;               ///< m
+    std::array<double, dim> cellWidth_{}; ///< m, per axis
+    PeriodicBox box_;                     ///< copy of the last build's box
+    Vector origin_ = Vector::Zero();      ///< m
     CellCoords cellsPerAxis_{};
     Label numCells_ = 0;
 

@@ -16,53 +16,121 @@ namespace fvp {
 
 namespace {
 
+/// The cells of the stencil along one axis: up to 5 coordinates, ascending, no repeats.
+struct AxisCells {
+    std::array<Label, 5> c{};
+    int count = 0;
+};
+
+/// Cells centre - below .. centre + above along an axis of n cells: clamped to [0, n-1] on a
+/// bounded axis; on a periodic axis wrapped modulo n, every cell of the axis once when the
+/// stencil is as long as the axis, then sorted.
+inline AxisCells axisCells(Label centre, Label below, Label above, Label n, bool periodic) {
+    AxisCells a;
+    if (!periodic) {
+        for (Label c = std::max<Label>(centre - below, 0); c <= std::min(centre + above, n - 1);
+             ++c)
+            a.c[static_cast<std::size_t>(a.count++)] = c;
+        return a;
+    }
+    if (below + above + 1 >= n) {
+        for (Label c = 0; c < n; ++c)
+            a.c[static_cast<std::size_t>(a.count++)] = c;
+        return a;
+    }
+    for (Label c = centre - below; c <= centre + above; ++c)
+        a.c[static_cast<std::size_t>(a.count++)] = ((c % n) + n) % n;
+    std::sort(a.c.begin(), a.c.begin() + a.count);
+    return a;
+}
+
 /// Call f(kBegin, kEnd) for every stencil row around particle i (position xi, cell `cell`), in
 /// ascending cell order; [kBegin, kEnd) is a range of positions in cells.sortedIndices()
-/// (ordered by cell, then by index). A row spans the cells along axis 0.
+/// (ordered by cell, then by index). A row spans consecutive cells along axis 0 (a stencil
+/// that wraps around a periodic axis 0 gives two rows per line).
 ///
 /// The stencil is +/-1 cell on each axis, widened by one cell on the side of a face that xi
 /// lies within `slack` (in cell units) of. Rounding in (x - xmin)/h can put two points closer
 /// than h two cells apart only when both lie that close to a face, so the widened stencil makes
 /// the candidate search exact, for any position, at the cost of a few extra rows for a
-/// vanishing fraction (~2 slack) of the particles.
+/// vanishing fraction (~2 slack) of the particles. On a periodic axis the stencil wraps and
+/// never visits a cell twice.
 template <class F>
 inline void forEachStencilRow(const CellList& cells, const Vector& xi, Label cell,
                               const std::array<double, dim>& slack, F&& f) {
     using Coords = CellList::CellCoords;
     const Coords centre = cells.cellCoords(cell);
     const Coords& n = cells.cellsPerAxis();
+    const PeriodicBox& box = cells.periodicBox();
     const std::span<const Label> start = cells.cellStart();
-    Coords lo{};
-    Coords hi{};
+    std::array<AxisCells, dim> axis{};
     for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
         const double frac =
             cells.gridCoordinate(xi, static_cast<int>(k)) - static_cast<double>(centre[k]);
-        lo[k] = std::max<Label>(centre[k] - (frac < slack[k] ? 2 : 1), 0);
-        hi[k] = std::min<Label>(centre[k] + (frac > 1.0 - slack[k] ? 2 : 1), n[k] - 1);
+        axis[k] = axisCells(centre[k], frac < slack[k] ? 2 : 1, frac > 1.0 - slack[k] ? 2 : 1, n[k],
+                            box.periodic(static_cast<int>(k)));
     }
     // Odometer over axes 1..dim-1 with axis 1 fastest: rows come in ascending cell order.
-    Coords row = lo;
+    std::array<int, dim> pos{};
     while (true) {
-        Coords last = row;
-        last[0] = hi[0];
-        f(start[static_cast<std::size_t>(cells.cellIndex(row))],
-          start[static_cast<std::size_t>(cells.cellIndex(last)) + 1]);
+        Coords row{};
+        for (std::size_t k = 1; k < static_cast<std::size_t>(dim); ++k)
+            row[k] = axis[k].c[static_cast<std::size_t>(pos[k])];
+        // Runs of consecutive cells along axis 0.
+        const AxisCells& a0 = axis[0];
+        int m = 0;
+        while (m < a0.count) {
+            int e = m;
+            while (e + 1 < a0.count &&
+                   a0.c[static_cast<std::size_t>(e + 1)] == a0.c[static_cast<std::size_t>(e)] + 1)
+                ++e;
+            Coords first = row;
+            Coords last = row;
+            first[0] = a0.c[static_cast<std::size_t>(m)];
+            last[0] = a0.c[static_cast<std::size_t>(e)];
+            f(start[static_cast<std::size_t>(cells.cellIndex(first))],
+              start[static_cast<std::size_t>(cells.cellIndex(last)) + 1]);
+            m = e + 1;
+        }
         std::size_t k = 1;
         for (; k < static_cast<std::size_t>(dim); ++k) {
-            if (++row[k] <= hi[k])
+            if (++pos[k] < axis[k].count)
                 break;
-            row[k] = lo[k];
+            pos[k] = 0;
         }
         if (k == static_cast<std::size_t>(dim))
             return;
     }
 }
 
+/// Separation components x_j - x_i without periodic axes.
+struct PlainMetric {
+    double component(const Vector& xi, const Vector& xj, int k) const { return xj[k] - xi[k]; }
+};
+
+/// Minimum-image separation components for positions inside the periodic box (|d| < L on a
+/// periodic axis, so one shift by L suffices; the same value as PeriodicBox::minimumImage
+/// for every pair closer than L/2).
+struct PeriodicMetric {
+    std::array<double, dim> period{}, half{};
+    std::array<bool, dim> periodic{};
+    double component(const Vector& xi, const Vector& xj, int k) const {
+        const auto ku = static_cast<std::size_t>(k);
+        double d = xj[k] - xi[k];
+        if (periodic[ku]) {
+            d -= d > half[ku] ? period[ku] : 0.0;
+            d += d < -half[ku] ? period[ku] : 0.0;
+        }
+        return d;
+    }
+};
+
 /// Squared distance |x_j - x_i|^2 with the components summed in axis order.
-inline double squaredDistance(const Vector& xi, const Vector& xj) {
+template <class Metric>
+inline double squaredDistance(const Metric& metric, const Vector& xi, const Vector& xj) {
     double r2 = 0.0;
     for (int k = 0; k < dim; ++k) {
-        const double d = xj[k] - xi[k];
+        const double d = metric.component(xi, xj, k);
         r2 += d * d;
     }
     return r2;
@@ -131,6 +199,23 @@ void NeighbourList::build(const CellList& cells, std::span<const Vector> positio
                                         active.size(), n),
                             "NeighbourList::build",
                             "pass an empty mask (all active) or one byte per particle"));
+    const PeriodicBox& box = cells.periodicBox();
+    PeriodicMetric periodicMetric;
+    for (int k = 0; k < dim; ++k) {
+        const auto ku = static_cast<std::size_t>(k);
+        if (!box.periodic(k))
+            continue;
+        FVP_CHECK(box.length(k) > 2.0 * radius,
+                  Error(fmt::format("neighbour list: the period {:.9g} m along axis {} is not "
+                                    "longer than twice the radius {:.9g} m, so the minimum image "
+                                    "of a neighbour is not unique",
+                                    box.length(k), k, radius),
+                        "NeighbourList::build",
+                        "make the periodic box longer than 2 r_e on every periodic axis"));
+        periodicMetric.periodic[ku] = true;
+        periodicMetric.period[ku] = box.length(k);
+        periodicMetric.half[ku] = 0.5 * box.length(k);
+    }
 
     radius_ = radius;
     hasDistances_ = options.storeDistances;
@@ -166,119 +251,129 @@ void NeighbourList::build(const CellList& cells, std::span<const Vector> positio
             as[k] = active[i] != 0 ? 1 : 0;
     }
 
-    // Pass 1: count. Particles are visited in cell order (k) for locality; each writes only its
-    // own count, so the result does not depend on the schedule. Branch-free: the particle
-    // itself (r2 = 0) is counted and taken off at the end.
-    FVP_OMP_PARALLEL_FOR
-    for (Label k = 0; k < nl; ++k) {
-        const auto i = static_cast<std::size_t>(order[static_cast<std::size_t>(k)]);
-        Label count = 0;
-        if (!as || as[k]) {
+    // Passes 1 and 2, with the metric of the box: plain differences without periodic axes (the
+    // original arithmetic, bitwise), minimum images with them.
+    std::atomic<bool> passesDisagree{false};
+    const auto countAndFill = [&](const auto& metric) {
+        // Pass 1: count. Particles are visited in cell order (k) for locality; each writes only its
+        // own count, so the result does not depend on the schedule. Branch-free: the particle
+        // itself (r2 = 0) is counted and taken off at the end.
+        FVP_OMP_PARALLEL_FOR
+        for (Label k = 0; k < nl; ++k) {
+            const auto i = static_cast<std::size_t>(order[static_cast<std::size_t>(k)]);
+            Label count = 0;
+            if (!as || as[k]) {
+                const Vector xi = xs[k];
+                forEachStencilRow(
+                    cells, xi, cells.cellOf(static_cast<Label>(i)), slack, [&](Label b, Label e) {
+                        // A local accumulator of exact small integers in double vectorises with
+                        // SSE2 (an int64 sum of comparison results does not).
+                        double rowCount = 0.0;
+                        if (as) {
+                            for (Label m = b; m < e; ++m)
+                                rowCount +=
+                                    (squaredDistance(metric, xi, xs[m]) <= maxR2) & (as[m] != 0)
+                                        ? 1.0
+                                        : 0.0;
+                        } else {
+                            for (Label m = b; m < e; ++m)
+                                rowCount += squaredDistance(metric, xi, xs[m]) <= maxR2 ? 1.0 : 0.0;
+                        }
+                        count += static_cast<Label>(rowCount);
+                    });
+                --count;
+            }
+            offsets_[i + 1] = count;
+        }
+
+        // Serial prefix sum (fixed order).
+        Label maxCount = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            maxCount = std::max(maxCount, offsets_[i + 1]);
+            offsets_[i + 1] += offsets_[i];
+        }
+        maxNeighbours_ = maxCount;
+        const auto total = static_cast<std::size_t>(offsets_[n]);
+
+        // Grow the pair storage with slack, never shrink it (no allocation in steady state).
+        const auto ensure = [total](auto& vec) {
+            if (vec.size() < total) {
+                if (vec.capacity() < total)
+                    vec.reserve(total + total / 8);
+                vec.resize(total);
+            }
+        };
+        ensure(indices_);
+        if (hasDistances_)
+            ensure(distances_);
+        if (hasSeparations_)
+            ensure(separations_);
+
+        // Per-thread scratch for the cell-order positions m of one particle's neighbours.
+        const auto stride = static_cast<std::size_t>(maxCount);
+        if (scratch_.size() < maxThreads() * stride)
+            scratch_.resize(maxThreads() * stride);
+
+        // Pass 2: fill, sort each particle's neighbours, then store the geometry.
+        Label* const indices = indices_.data();
+        double* const distances = hasDistances_ ? distances_.data() : nullptr;
+        Vector* const separations = hasSeparations_ ? separations_.data() : nullptr;
+        const Label* const orderData = order.data();
+        FVP_OMP_PARALLEL_FOR
+        for (Label k = 0; k < nl; ++k) {
+            const auto i = static_cast<std::size_t>(order[static_cast<std::size_t>(k)]);
+            const Label begin = offsets_[i];
+            const Label count = offsets_[i + 1] - begin;
+            if (count == 0)
+                continue;
             const Vector xi = xs[k];
+            Label* const seg = indices + begin;
+            Label* const cand = scratch_.data() + threadIndex() * stride;
+            // Branch-free compaction: every candidate m is written at the next free slot, which
+            // only advances on a neighbour; once all `count` slots are final, writes go to a dummy.
+            Label pos = 0;
+            Label dummy = 0;
             forEachStencilRow(
                 cells, xi, cells.cellOf(static_cast<Label>(i)), slack, [&](Label b, Label e) {
-                    // A local accumulator of exact small integers in double vectorises with
-                    // SSE2 (an int64 sum of comparison results does not).
-                    double rowCount = 0.0;
-                    if (as) {
-                        for (Label m = b; m < e; ++m)
-                            rowCount +=
-                                (squaredDistance(xi, xs[m]) <= maxR2) & (as[m] != 0) ? 1.0 : 0.0;
-                    } else {
-                        for (Label m = b; m < e; ++m)
-                            rowCount += squaredDistance(xi, xs[m]) <= maxR2 ? 1.0 : 0.0;
+                    for (Label m = b; m < e; ++m) {
+                        const bool accept = (squaredDistance(metric, xi, xs[m]) <= maxR2) &
+                                            (m != k) & (!as || as[m] != 0);
+                        Label* const slot = pos < count ? cand + pos : &dummy;
+                        *slot = m;
+                        pos += static_cast<Label>(accept);
                     }
-                    count += static_cast<Label>(rowCount);
                 });
-            --count;
-        }
-        offsets_[i + 1] = count;
-    }
-
-    // Serial prefix sum (fixed order).
-    Label maxCount = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        maxCount = std::max(maxCount, offsets_[i + 1]);
-        offsets_[i + 1] += offsets_[i];
-    }
-    maxNeighbours_ = maxCount;
-    const auto total = static_cast<std::size_t>(offsets_[n]);
-
-    // Grow the pair storage with slack, never shrink it (no allocation in steady state).
-    const auto ensure = [total](auto& vec) {
-        if (vec.size() < total) {
-            if (vec.capacity() < total)
-                vec.reserve(total + total / 8);
-            vec.resize(total);
-        }
-    };
-    ensure(indices_);
-    if (hasDistances_)
-        ensure(distances_);
-    if (hasSeparations_)
-        ensure(separations_);
-
-    // Per-thread scratch for the cell-order positions m of one particle's neighbours.
-    const auto stride = static_cast<std::size_t>(maxCount);
-    if (scratch_.size() < maxThreads() * stride)
-        scratch_.resize(maxThreads() * stride);
-
-    // Pass 2: fill, sort each particle's neighbours, then store the geometry.
-    Label* const indices = indices_.data();
-    double* const distances = hasDistances_ ? distances_.data() : nullptr;
-    Vector* const separations = hasSeparations_ ? separations_.data() : nullptr;
-    const Label* const orderData = order.data();
-    std::atomic<bool> passesDisagree{false};
-    FVP_OMP_PARALLEL_FOR
-    for (Label k = 0; k < nl; ++k) {
-        const auto i = static_cast<std::size_t>(order[static_cast<std::size_t>(k)]);
-        const Label begin = offsets_[i];
-        const Label count = offsets_[i + 1] - begin;
-        if (count == 0)
-            continue;
-        const Vector xi = xs[k];
-        Label* const seg = indices + begin;
-        Label* const cand = scratch_.data() + threadIndex() * stride;
-        // Branch-free compaction: every candidate m is written at the next free slot, which only
-        // advances on a neighbour; once all `count` slots are final, writes go to a dummy.
-        Label pos = 0;
-        Label dummy = 0;
-        forEachStencilRow(cells, xi, cells.cellOf(static_cast<Label>(i)), slack,
-                          [&](Label b, Label e) {
-                              for (Label m = b; m < e; ++m) {
-                                  const bool accept = (squaredDistance(xi, xs[m]) <= maxR2) &
-                                                      (m != k) & (!as || as[m] != 0);
-                                  Label* const slot = pos < count ? cand + pos : &dummy;
-                                  *slot = m;
-                                  pos += static_cast<Label>(accept);
-                              }
-                          });
-        if (pos != count) [[unlikely]] // cannot happen unless the two passes round differently
-            passesDisagree.store(true, std::memory_order_relaxed);
-        for (Label p = 0; p < count; ++p)
-            seg[p] = orderData[cand[p]];
-        // Already ascending when the particles are ordered by cell (CellList::sortedOrder);
-        // otherwise sort the candidates by original index (the keys are nearby in memory).
-        if (!std::is_sorted(seg, seg + count)) {
-            std::sort(cand, cand + count,
-                      [orderData](Label a, Label b) { return orderData[a] < orderData[b]; });
+            if (pos != count) [[unlikely]] // cannot happen unless the two passes round differently
+                passesDisagree.store(true, std::memory_order_relaxed);
             for (Label p = 0; p < count; ++p)
                 seg[p] = orderData[cand[p]];
-        }
-        // Geometry from the cell-ordered copy: the rows were just read, so these are cache hits
-        // whatever the particle order.
-        if (distances) {
-            for (Label p = 0; p < count; ++p)
-                distances[begin + p] = std::sqrt(squaredDistance(xi, xs[cand[p]]));
-        }
-        if (separations) {
-            for (Label p = 0; p < count; ++p) {
-                const Vector& xj = xs[cand[p]];
-                for (int d = 0; d < dim; ++d)
-                    separations[begin + p][d] = xj[d] - xi[d];
+            // Already ascending when the particles are ordered by cell (CellList::sortedOrder);
+            // otherwise sort the candidates by original index (the keys are nearby in memory).
+            if (!std::is_sorted(seg, seg + count)) {
+                std::sort(cand, cand + count,
+                          [orderData](Label a, Label b) { return orderData[a] < orderData[b]; });
+                for (Label p = 0; p < count; ++p)
+                    seg[p] = orderData[cand[p]];
+            }
+            // Geometry from the cell-ordered copy: the rows were just read, so these are cache hits
+            // whatever the particle order.
+            if (distances) {
+                for (Label p = 0; p < count; ++p)
+                    distances[begin + p] = std::sqrt(squaredDistance(metric, xi, xs[cand[p]]));
+            }
+            if (separations) {
+                for (Label p = 0; p < count; ++p) {
+                    const Vector& xj = xs[cand[p]];
+                    for (int d = 0; d < dim; ++d)
+                        separations[begin + p][d] = metric.component(xi, xj, d);
+                }
             }
         }
-    }
+    };
+    if (box.any())
+        countAndFill(periodicMetric);
+    else
+        countAndFill(PlainMetric{});
     FVP_CHECK(!passesDisagree.load(),
               InternalError("neighbour list: the count and fill passes found different neighbours",
                             "NeighbourList::build",

@@ -8,6 +8,11 @@
 //   at exactly r_e are excluded, coincident points (r_ij = 0) are neighbours of each other, the
 //   relation is symmetric and every stored r_ij is < radius.
 //
+//   Periodic axes (the CellList's PeriodicBox): x_j - x_i is the minimum image (each periodic
+//   component shifted by a whole period into [-L/2, L/2]) everywhere above, so a particle near
+//   one side of the box has its neighbours across the opposite side; the period must exceed
+//   2 radius on every periodic axis (fvp::Error otherwise) so that image is unique.
+//
 //   Optionally the list stores, per pair, r_ij (m) and the vector r_ij = x_j - x_i (m), aligned
 //   with `indices`, so physics kernels need not recompute them.
 //

@@ -67,6 +67,14 @@ ParameterSchema FvpSettings::propertiesSchema() {
     s.dict("domain", domain)
         .doc("fluid leaving it stops the run, boundary particles leaving it are removed "
              "(default: particleGen's domain stored in the state)");
+    s.wordList("periodic")
+        .options({"true", "false"})
+        .length(dim)
+        .unit("-")
+        .doc("one flag per axis (x, y): true makes the axis periodic with the period "
+             "domain.min..domain.max (minimum image; particles leaving one side re-enter at the "
+             "other). Needs `domain` here, at least 2 r_e + one cell (3 r_e) long along the axis; "
+             "default: no periodic axis");
     return s;
 }
 
@@ -192,6 +200,22 @@ FvpSettings FvpSettings::fromValues(ParameterValues properties, ParameterValues 
         s.domainMax = properties.dict("domain").vector("max");
         if (!(s.domainMin.array() < s.domainMax.array()).all())
             throw properties.dict("domain").error("max", "the domain's max is not above its min");
+    }
+    if (properties.isSet("periodic")) {
+        const auto& flags = properties.words("periodic");
+        bool any = false;
+        for (std::size_t k = 0; k < flags.size() && k < static_cast<std::size_t>(dim); ++k) {
+            s.periodic[k] = flags[k] == "true";
+            any = any || s.periodic[k];
+        }
+        if (any && !s.hasDomain)
+            throw properties.error(
+                "periodic",
+                "periodic axes need the period box, but constant/fvpProperties.yaml has no "
+                "domain",
+                "add domain: { min: [...], max: [...] } with min..max along each periodic axis "
+                "equal to the period (the fluid lattice must tile it: a whole number of "
+                "spacings)");
     }
 
     s.kernel = schemes.model("kernel");

@@ -18,6 +18,7 @@
 //     motion:                                           # boundary groups that move
 //       plate: { type: translate, translate: { startTime: 0, velocity: [0, 2] } }
 //     domain:  { min: [-0.01, -0.01], max: [0.27, 0.26] }   # optional (default: the state's)
+//     periodic: [true, false]                           # optional, per axis; needs `domain`
 //
 // system/fvpSchemes.yaml (every entry optional)
 //     kernel: { type: fvpAsin, fvpAsin: { reOverDl: 3.1 } }
@@ -43,6 +44,7 @@
 #include "libcore/util/Types.hpp"
 #include "libfvp/operators/OperatorOptions.hpp"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -70,6 +72,8 @@ struct FvpSettings {
     std::vector<ModelChoice> motions; ///< instanceName = group name
     bool hasDomain = false;
     Vector domainMin = Vector::Zero(), domainMax = Vector::Zero();
+    /// Periodic axes: the domain's min..max is the period (minimum image, FvpSystem).
+    std::array<bool, dim> periodic{};
 
     // system/fvpSchemes.yaml
     ModelChoice kernel;

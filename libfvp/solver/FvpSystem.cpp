@@ -49,9 +49,11 @@ bool isPrescribedType(std::int32_t t) {
 }
 
 /// n_i = sum_j w(|x_j - x_i|) over the pairs of `nl` with `kernel` on the positions `x`
-/// (which may differ from those the list was built on: PND and blend sources, METHOD §4.2).
+/// (which may differ from those the list was built on: PND and blend sources, METHOD §4.2),
+/// x_j - x_i the minimum image in `box`.
 void numberDensityOver(const NeighbourList& nl, std::span<const std::int32_t> type,
-                       const Kernel& kernel, std::span<const Vector> x, std::vector<double>& out) {
+                       const Kernel& kernel, const PeriodicBox& box, std::span<const Vector> x,
+                       std::vector<double>& out) {
     const std::size_t n = x.size();
     out.assign(n, 0.0);
     const auto offsets = nl.offsets();
@@ -64,7 +66,7 @@ void numberDensityOver(const NeighbourList& nl, std::span<const std::int32_t> ty
             for (Label q = offsets[i]; q < offsets[i + 1]; ++q) {
                 const std::size_t j = at(idx[at(q)]);
                 if (enters(Sum::NumberDensity, type[j]))
-                    s += kernel.weight((x[j] - x[i]).norm());
+                    s += kernel.weight(box.minimumImage(x[j] - x[i]).norm());
             }
         out[i] = s;
     }
@@ -169,6 +171,23 @@ FvpSystem::FvpSystem(FvpSettings settings, FluidState fluid, double maxDeltaT, T
     hasDomain_ = settings_.hasDomain || fluid.hasDomain;
     domainMin_ = settings_.hasDomain ? settings_.domainMin : fluid.domainMin;
     domainMax_ = settings_.hasDomain ? settings_.domainMax : fluid.domainMax;
+    if (std::any_of(settings_.periodic.begin(), settings_.periodic.end(),
+                    [](bool b) { return b; })) {
+        // FvpSettings guarantees the domain of fvpProperties.yaml; it is the period box.
+        box_ = PeriodicBox(domainMin_, domainMax_, settings_.periodic);
+        const double re = kernel_->cutoff();
+        for (int k = 0; k < dim; ++k)
+            if (box_.periodic(k) && !(box_.length(k) >= 3.0 * re))
+                throw settings_.properties.error(
+                    "periodic",
+                    fmt::format("the period along {} is {:g} m, shorter than 2 r_e + one cell "
+                                "= 3 r_e = {:g} m (r_e = {:g} m): the minimum image of a "
+                                "neighbour would not be unique",
+                                k == 0 ? "x" : "y", box_.length(k), 3.0 * re, re),
+                    fmt::format("lengthen the domain along {} to at least {:g} m ({:g} "
+                                "spacings), or reduce the kernel's reOverDl",
+                                k == 0 ? "x" : "y", 3.0 * re, std::ceil(3.0 * re / fluid.spacing)));
+    }
 
     const std::size_t n = at(particles_.size());
     for (std::size_t i = 0; i < n; ++i) {
@@ -183,6 +202,19 @@ FvpSystem::FvpSystem(FvpSettings settings, FluidState fluid, double maxDeltaT, T
                                       "groups",
                                       i, f_->group[i], groups_.size()),
                           "particles/group", "regenerate the case with particleGen");
+        if (box_.any() && t != static_cast<std::int32_t>(ParticleType::Inactive)) {
+            const Vector& x = f_->position[i];
+            if (!box_.holds(x))
+                throw settings_.properties.error(
+                    "periodic",
+                    fmt::format("{} particle {} at ({:.6g}, {:.6g}) m lies outside the periodic "
+                                "box [{:g}, {:g}] x [{:g}, {:g}] m along a periodic axis",
+                                toString(static_cast<ParticleType>(t)), i, x.x(), x.y(),
+                                domainMin_.x(), domainMax_.x(), domainMin_.y(), domainMax_.y()),
+                    "generate the particles inside domain.min..max along periodic axes (no "
+                    "walls across a periodic axis: e.g. a tank with walls: [floor, top])");
+            f_->position[i] = box_.wrap(x); // a particle on the max face is the one on min
+        }
     }
     setUpGroups();
     rho_.assign(n, settings_.density);
@@ -271,7 +303,7 @@ void FvpSystem::moveBoundaries(double t, double dt) {
             continue;
         }
         const Vector step = m->displacement(t + dt) - m->displacement(t);
-        f_->position[i] += step;
+        f_->position[i] = box_.wrap(f_->position[i] + step);
         f_->velocity[i] = step / dt;
         if (hasDomain_ && !((f_->position[i].array() >= domainMin_.array()).all() &&
                             (f_->position[i].array() <= domainMax_.array()).all())) {
@@ -287,7 +319,7 @@ void FvpSystem::buildNeighbours(std::span<const Vector> x) {
     active_.resize(n);
     for (std::size_t i = 0; i < n; ++i)
         active_[i] = f_->type[i] != static_cast<std::int32_t>(ParticleType::Inactive) ? 1 : 0;
-    cells_.build(x, kernel_->cutoff());
+    cells_.build(x, kernel_->cutoff(), box_);
     neighbours_.build(cells_, x, kernel_->cutoff(), active_);
     w_.resize(at(neighbours_.totalPairs()));
     ops::pairWeights(*kernel_, neighbours_, w_);
@@ -303,7 +335,7 @@ void FvpSystem::detectSurface() {
     Label latticeNeighbours = kernel_->lattice().neighbours;
     std::span<const double> nDetect = n_;
     if (surfaceKernel_) {
-        numberDensityOver(neighbours_, f_->type, *surfaceKernel_, xStar_, nSurface);
+        numberDensityOver(neighbours_, f_->type, *surfaceKernel_, box_, xStar_, nSurface);
         nDetect = nSurface;
         n0s = surfaceKernel_->n0();
         latticeNeighbours = surfaceKernel_->lattice().neighbours;
@@ -371,7 +403,7 @@ void FvpSystem::ppeSource(double dt, long corrector) {
     const double n0 = kernel_->n0();
     const PpeSource kind = settings_.ppeSource;
     auto densityOn = [&](std::span<const Vector> x, std::vector<double>& out) {
-        numberDensityOver(neighbours_, f_->type, *kernel_, x, out);
+        numberDensityOver(neighbours_, f_->type, *kernel_, box_, x, out);
     };
     switch (kind) {
     case PpeSource::DivPaper: {
@@ -634,7 +666,7 @@ void FvpSystem::collide() {
             const std::size_t j = at(idx[at(q)]);
             if (f_->type[j] == static_cast<std::int32_t>(ParticleType::Inactive))
                 continue;
-            const Vector rij = x0[j] - x0[i];
+            const Vector rij = box_.minimumImage(x0[j] - x0[i]);
             const double r = rij.norm();
             if (r >= dmin || r <= 1e-12 * constants_.spacing)
                 continue;
@@ -648,7 +680,7 @@ void FvpSystem::collide() {
             ++count;
         }
         f_->velocity[i] += du;
-        f_->position[i] += dx;
+        f_->position[i] = box_.wrap(f_->position[i] + dx);
     }
     report_.collisions = count;
 }
@@ -709,7 +741,7 @@ double FvpSystem::courantRate() const {
             continue;
         for (Label q = offsets[i]; q < offsets[i + 1]; ++q) {
             const std::size_t j = at(idx[at(q)]);
-            const Vector rij = f_->position[j] - f_->position[i];
+            const Vector rij = box_.minimumImage(f_->position[j] - f_->position[i]);
             const double r = rij.norm();
             if (r <= 1e-12 * constants_.spacing)
                 continue;
@@ -774,7 +806,7 @@ void FvpSystem::advance(double t, double dt, long stepIndex) {
     xStar_.resize(n);
     for (long k = 0; k < settings_.nCorrectors; ++k) {
         for (std::size_t i = 0; i < n; ++i)
-            xStar_[i] = moves(static_cast<Label>(i)) ? Vector(xStart_[i] + dt * uStar_[i])
+            xStar_[i] = moves(static_cast<Label>(i)) ? box_.wrap(xStart_[i] + dt * uStar_[i])
                                                      : f_->position[i];
         buildNeighbours(xStar_);
         {
@@ -790,7 +822,7 @@ void FvpSystem::advance(double t, double dt, long stepIndex) {
         f_->numberDensity[i] = n_[i];
         f_->freeSurface[i] = surface_[i];
         if (moves(static_cast<Label>(i))) {
-            f_->position[i] = xStart_[i] + dt * uStar_[i];
+            f_->position[i] = box_.wrap(xStart_[i] + dt * uStar_[i]);
             f_->velocity[i] = uStar_[i];
         }
     }
@@ -836,8 +868,12 @@ void FvpSystem::printSetup(std::ostream& os) const {
         os << fmt::format("    group {:<16} {}\n", groups_[g],
                           motion_[g] ? motion_[g]->summary() : std::string("fixed"));
     if (hasDomain_)
-        os << fmt::format("    domain [{:g}, {:g}] x [{:g}, {:g}] m\n", domainMin_.x(),
-                          domainMax_.x(), domainMin_.y(), domainMax_.y());
+        os << fmt::format("    domain [{:g}, {:g}] x [{:g}, {:g}] m{}\n", domainMin_.x(),
+                          domainMax_.x(), domainMin_.y(), domainMax_.y(),
+                          !box_.any()                            ? ""
+                          : box_.periodic(0) && box_.periodic(1) ? ", periodic in x and y"
+                          : box_.periodic(0)                     ? ", periodic in x"
+                                                                 : ", periodic in y");
 }
 
 } // namespace fvp

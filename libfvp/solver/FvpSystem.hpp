@@ -21,6 +21,11 @@
 //   next step (eq. 21, METHOD §6.2): halve dt while C >= epsilon, double it after
 //   recoverySteps quiet steps (C(2 dt) < epsilon/2), never above controlDict's maxDeltaT.
 //
+// Periodic axes (fvpProperties `periodic`, the domain as the period box): the cell and
+// neighbour lists work with minimum images, every separation computed here goes through
+// PeriodicBox::minimumImage, and moving particles are wrapped back into the box after every
+// position update (r* of each corrector, r^{n+1}, the collision pass, prescribed motion).
+//
 // Every loop over particles runs in a fixed order per particle (OpenMP over particles, no
 // cross-particle reduction except in fixed-order serial passes), so a run is bitwise the same
 // for any thread count, and the state file holds everything a restart needs (the unclipped
@@ -32,6 +37,7 @@
 
 #include "libcore/neighbour/CellList.hpp"
 #include "libcore/neighbour/NeighbourList.hpp"
+#include "libcore/neighbour/PeriodicBox.hpp"
 #include "libcore/particles/ParticleSet.hpp"
 #include "libfvp/kernel/Kernel.hpp"
 #include "libfvp/linear/LinearSolver.hpp"
@@ -101,6 +107,8 @@ public:
     std::span<const BoundaryForce> boundaryForces() const { return forces_; }
     const FvpStepReport& lastStep() const { return report_; }
     const Kernel& kernel() const { return *kernel_; }
+    /// The periodic box (no periodic axis unless fvpProperties sets `periodic`).
+    const PeriodicBox& periodicBox() const { return box_; }
     Label size() const { return particles_.size(); }
     /// Per-type particle counts, for the start-up print.
     void printSetup(std::ostream& os) const;
@@ -138,6 +146,7 @@ private:
     std::vector<std::unique_ptr<PrescribedMotion>> motion_; ///< per group (null: fixed)
     bool hasDomain_ = false;
     Vector domainMin_, domainMax_;
+    PeriodicBox box_; ///< periodic axes of the domain
     double maxDeltaT_;
     Timers* timers_;
 

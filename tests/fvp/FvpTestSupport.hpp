@@ -7,6 +7,7 @@
 #include "libcore/config/Parameters.hpp"
 #include "libcore/neighbour/CellList.hpp"
 #include "libcore/neighbour/NeighbourList.hpp"
+#include "libcore/neighbour/PeriodicBox.hpp"
 #include "libfvp/kernel/Kernel.hpp"
 #include "libfvp/operators/Operators.hpp"
 #include "libfvp/registerFvpModels.hpp"
@@ -14,6 +15,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -60,13 +62,14 @@ inline double printedTolerance(const std::string& printed) {
 struct Cloud {
     std::vector<Vector> x;
     std::vector<std::int32_t> type; ///< empty: all fluid
+    PeriodicBox box;                ///< periodic axes (none by default)
     CellList cells;
     NeighbourList neighbours;
     std::vector<double> weights;
 
     /// Build the lists for `kernel` (distances and separations stored).
     void build(const Kernel& kernel) {
-        cells.build(x, kernel.cutoff());
+        cells.build(x, kernel.cutoff(), box);
         neighbours.build(cells, x, kernel.cutoff());
         weights.assign(static_cast<std::size_t>(neighbours.totalPairs()), 0.0);
         ops::pairWeights(kernel, neighbours, weights);
@@ -92,6 +95,18 @@ inline Cloud latticeBlock(int halfWidth, double jitter = 0.0, std::uint64_t seed
             }
             c.x.push_back(origin + p);
         }
+    return c;
+}
+
+/// nx x ny nodes ((i + 1/2) dl, (j + 1/2) dl) from `min`, filling the box min + [0, nx dl) x
+/// [0, ny dl) as the cell-centred generators do, with that box periodic along the flagged axes.
+inline Cloud periodicLattice(int nx, int ny, const std::array<bool, 2>& periodic,
+                             const Vector& min = Vector::Zero(), double spacing = dl) {
+    Cloud c;
+    for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i)
+            c.x.push_back(min + Vector((i + 0.5) * spacing, (j + 0.5) * spacing));
+    c.box = PeriodicBox(min, min + Vector(nx * spacing, ny * spacing), periodic);
     return c;
 }
 

@@ -177,6 +177,81 @@ INSTANTIATE_TEST_SUITE_P(EveryRegisteredKernel, FvpOperatorsOnLattice,
                                             ::testing::Values(2.1, 3.1)),
                          caseName);
 
+// -- periodic lattices: no boundary
+// ----------------------------------------------------------------------------------
+
+class FvpOperatorsOnPeriodicLattice : public ::testing::TestWithParam<KernelCase> {
+protected:
+    void SetUp() override {
+        kernel = makeKernel(std::get<0>(GetParam()), std::get<1>(GetParam()));
+        lattice = operatorCoefficients(*kernel, LaplacianNormalisation::Lattice);
+    }
+    std::unique_ptr<Kernel> kernel;
+    OperatorCoefficients lattice;
+};
+
+TEST_P(FvpOperatorsOnPeriodicLattice, NumberDensityIsN0OnEveryParticle) {
+    // 12 x 10 nodes, fully periodic (period 12 dl and 10 dl > 2 r_e + one cell at r_e = 3.1 dl):
+    // every particle sees the infinite lattice, so n_i = n0 and sum_j w_ij e_ij = 0 everywhere.
+    Cloud cloud = periodicLattice(12, 10, {true, true}, Vector(-3.0 * dl, 0.4 * dl));
+    cloud.build(*kernel);
+    std::vector<double> n(cloud.x.size());
+    ops::numberDensity(cloud.stencil(), n);
+    for (std::size_t i = 0; i < n.size(); ++i)
+        EXPECT_NEAR(n[i], kernel->n0(), 1e-12 * kernel->n0()) << "particle " << i;
+    // grad p of a constant pressure vanishes on every particle (a boundary would push).
+    const std::vector<double> p(cloud.x.size(), 1.0e4), rho(cloud.x.size(), 1000.0);
+    std::vector<Vector> a(cloud.x.size());
+    ops::pressureAcceleration(cloud.stencil(), lattice, GradientForm::Diff, GradientDensity::Pair,
+                              p, rho, a);
+    for (std::size_t i = 0; i < a.size(); ++i)
+        EXPECT_LT(a[i].norm(), 1e-9) << "particle " << i;
+    // Periodic along x only: the rows within r_e of y = min, max lose neighbours, the others not.
+    Cloud channel = periodicLattice(12, 10, {true, false});
+    channel.build(*kernel);
+    ops::numberDensity(channel.stencil(), n);
+    for (std::size_t i = 0; i < n.size(); ++i) {
+        const double y = channel.x[i].y();
+        const double wall = std::min(y, 10.0 * dl - y);
+        if (wall > kernel->cutoff())
+            EXPECT_NEAR(n[i], kernel->n0(), 1e-12 * kernel->n0()) << "particle " << i;
+        else
+            EXPECT_LT(n[i], kernel->n0()) << "particle " << i;
+    }
+}
+
+TEST_P(FvpOperatorsOnPeriodicLattice, LaplacianOfAPeriodicSineHasNoBoundary) {
+    // phi = sin(k x) on a lattice periodic in x with one wavelength per period: on the infinite
+    // lattice <lap phi>_i = lambda phi_i with one lambda for all particles (the sine parts of
+    // the stencil sum cancel by symmetry), lambda -> -k^2 as k dl -> 0.
+    const int nx = 32, ny = 9;
+    Cloud cloud = periodicLattice(nx, ny, {true, true}, Vector(0.25 * dl, -2.0 * dl));
+    cloud.build(*kernel);
+    const double k = 2.0 * std::acos(-1.0) / (nx * dl);
+    const auto phi = scalarField(cloud, [&](const Vector& x) { return std::sin(k * x.x()); });
+    std::vector<double> lap(cloud.x.size());
+    ops::laplacian(cloud.stencil(), lattice, Sum::Pressure, phi, lap);
+    const Label ref = nearest(cloud, Vector(0.25 * dl + 0.25 * nx * dl, 0.0)); // phi ~ 1
+    const double lambda = lap[at(ref)] / phi[at(ref)];
+    EXPECT_NEAR(lambda, -k * k, 0.02 * k * k); // (k dl)^2 = 0.039: O(1 %) truncation
+    for (std::size_t i = 0; i < lap.size(); ++i)
+        EXPECT_NEAR(lap[i], lambda * phi[i], 1e-9 * k * k) << "particle " << i;
+    // The same along y (period 9 dl) with the roles of the axes exchanged.
+    const double ky = 2.0 * std::acos(-1.0) / (ny * dl);
+    const auto psi = scalarField(cloud, [&](const Vector& x) { return std::cos(ky * x.y()); });
+    ops::laplacian(cloud.stencil(), lattice, Sum::Pressure, psi, lap);
+    const Label top = nearest(cloud, Vector(0.0, 0.0)); // y = 0.5 dl nearest 0: psi ~ 1
+    const double lambdaY = lap[at(top)] / psi[at(top)];
+    for (std::size_t i = 0; i < lap.size(); ++i)
+        EXPECT_NEAR(lap[i], lambdaY * psi[i], 1e-9 * ky * ky) << "particle " << i;
+    EXPECT_NEAR(lambdaY, -ky * ky, 0.1 * ky * ky); // (ky dl)^2 = 0.49: coarse, within 10 %
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryRegisteredKernel, FvpOperatorsOnPeriodicLattice,
+                         ::testing::Combine(::testing::ValuesIn(kernelNames()),
+                                            ::testing::Values(2.1, 3.1)),
+                         caseName);
+
 // -- jittered clouds
 // ----------------------------------------------------------------------------------
 

@@ -321,18 +321,18 @@ std::filesystem::path tempFile(const std::string& name) {
                        ::testing::UnitTest::GetInstance()->random_seed());
 }
 
-/// The initial state file of the tiny scene as particleGen would write it, read back.
-StateReader tinyState() {
+/// The initial state file of a scene (particleGenDict YAML) as particleGen would write it, read
+/// back.
+StateReader sceneState(const char* yaml, const Vector& domainMin, const Vector& domainMax) {
     registerCoreModels();
     registerFvpModels();
     ParameterSchema schema("particleGenDict");
     schema.modelMap("generators", "particleGenerator");
-    const ParameterValues p =
-        schema.read(Dictionary::fromString(tinyScene, "particleGenDict.yaml"));
+    const ParameterValues p = schema.read(Dictionary::fromString(yaml, "particleGenDict.yaml"));
     Scene scene;
     scene.spacing = dl;
-    scene.domain.min = Vector(-0.004, -0.004);
-    scene.domain.max = Vector(0.024, 0.0120);
+    scene.domain.min = domainMin;
+    scene.domain.max = domainMax;
     for (const auto& choice : p.models("generators")) {
         const SceneGenerator::Context ctx{scene};
         SceneGenerator::Factory::instance().create(choice, ctx)->generate(scene);
@@ -344,6 +344,11 @@ StateReader tinyState() {
     StateReader r = StateReader::read(file);
     std::filesystem::remove(file);
     return r;
+}
+
+/// The initial state file of the tiny scene.
+StateReader tinyState() {
+    return sceneState(tinyScene, Vector(-0.004, -0.004), Vector(0.024, 0.0120));
 }
 
 /// The fluid of the tiny scene as the solver reads it.
@@ -579,6 +584,209 @@ TEST(FvpSystem, UnknownMotionGroupIsAnInputError) {
         const std::string m = e.paragraph();
         EXPECT_NE(m.find("motion 'plat' names no boundary group"), std::string::npos) << m;
         EXPECT_NE(m.find("Did you mean 'plate'?"), std::string::npos) << m;
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// (e) periodic boundaries
+
+/// A channel periodic in x: 12 x 6 water particles between a floor and a lid (tank walls
+/// [floor, top], 1 wall + 2 dummy layers), moving at 1 m/s along x and pushed by a body force
+/// along x, so that the right-hand column crosses the periodic side within the first steps.
+/// Closed (no free surface): the PPE has the compressibility term.
+const char* const channelScene =
+    "generators:\n"
+    "  water:\n    type: fluidBlock\n"
+    "    fluidBlock: { min: [0, 0], max: [0.012, 0.006], velocity: [1, 0] }\n"
+    "  walls:\n    type: tank\n"
+    "    tank: { min: [0, 0], max: [0.012, 0.006], walls: [floor, top] }\n";
+
+const char* const channelProperties = "gravity: [2, 0]\n"
+                                      "domain: { min: [0, -0.004], max: [0.012, 0.010] }\n"
+                                      "periodic: [true, false]\n";
+const char* const channelSchemes = "ppe: { compressibility: 0.45e-9 }\n"
+                                   "laplacianNormalisation: lattice\n";
+
+StateReader channelState() {
+    return sceneState(channelScene, Vector(0, -0.004), Vector(0.012, 0.010));
+}
+
+Snapshot runChannel(int threads, long steps = nSteps) {
+    const ThreadCount tc(threads);
+    const StateReader initial = channelState();
+    FvpSystem s(settingsFrom(channelProperties, channelSchemes), readFluidState(initial),
+                maxDeltaT);
+    s.readState(initial, maxDeltaT);
+    const double t = run(s, 0.0, 1, steps);
+    return Snapshot::of(s, t);
+}
+
+TEST(FvpSettings, PeriodicAxesAreReadAndNeedADomain) {
+    const FvpSettings s = settingsFrom(channelProperties);
+    EXPECT_TRUE(s.periodic[0]);
+    EXPECT_FALSE(s.periodic[1]);
+    EXPECT_FALSE(settingsFrom("{}").periodic[0]);
+    for (const auto& [props, expected] :
+         {std::pair{"periodic: [true, false]\n", "periodic axes need the period box"},
+          std::pair{"domain: { min: [0, 0], max: [1, 1] }\nperiodic: [true]\n",
+                    "'periodic' needs 2 values, found 1"},
+          std::pair{"domain: { min: [0, 0], max: [1, 1] }\nperiodic: [yes, false]\n",
+                    "'yes' is not a valid value of 'periodic'"}}) {
+        try {
+            (void)settingsFrom(props);
+            ADD_FAILURE() << "no error for " << props;
+        } catch (const InputError& e) {
+            EXPECT_NE(e.paragraph().find(expected), std::string::npos) << e.paragraph();
+        }
+    }
+}
+
+TEST(FvpSystem, PeriodicChannelWrapsParticlesAndKeepsTheLatticeWhole) {
+    registerCoreModels();
+    registerFvpModels();
+    const ThreadCount tc(1);
+    const StateReader initial = channelState();
+    FvpSystem s(settingsFrom(channelProperties, channelSchemes), readFluidState(initial),
+                maxDeltaT);
+    EXPECT_TRUE(s.periodicBox().periodic(0));
+    EXPECT_FALSE(s.periodicBox().periodic(1));
+    s.readState(initial, maxDeltaT);
+    const double t = run(s, 0.0, 1, nSteps);
+    const ParticleSet& p = s.particles();
+    const auto& x = p.get<Vector>(field::position);
+    const auto& u = p.get<Vector>(field::velocity);
+    const auto& n = p.get<double>(fvpField::numberDensity);
+    const auto& type = p.get<std::int32_t>(field::type);
+    const auto& surface = p.get<std::int32_t>(fvpField::freeSurface);
+    const double n0 = s.kernel().n0();
+    Label fluid = 0, wrapped = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        ASSERT_TRUE(x[i].allFinite()) << "particle " << i;
+        EXPECT_GE(x[i].x(), 0.0) << "particle " << i;
+        EXPECT_LT(x[i].x(), 0.012) << "particle " << i;
+        if (type[i] != code(ParticleType::Fluid))
+            continue;
+        ++fluid;
+        // The initial column i = 11 (x = 11.5 mm) moved by >= 0.6 mm and re-entered at x = 0.
+        wrapped += x[i].x() < 0.5 * dl ? 1 : 0;
+        // No side: every fluid particle keeps a full neighbourhood and nobody is free surface.
+        EXPECT_NEAR(n[i], n0, 0.01 * n0) << "particle " << i;
+        EXPECT_EQ(surface[i], 0) << "particle " << i;
+    }
+    EXPECT_EQ(fluid, 72);
+    EXPECT_EQ(wrapped, 6); // one column of the 6 rows
+    // No seam: the flow is the same at every x, so the 12 particles of a row (the wrapped one
+    // included) carry the same velocity, number density and pressure (to the solver tolerances);
+    // and the channel is mirror-symmetric about y = 3 mm (v antisymmetric; the rows next to the
+    // walls first move inwards, a start-up transient of the impulsive 1 m/s along fixed walls).
+    const auto& pr = p.get<double>(field::pressure);
+    std::vector<std::size_t> first(6, x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        if (type[i] != code(ParticleType::Fluid))
+            continue;
+        const auto row = static_cast<std::size_t>(std::lround(x[i].y() / dl - 0.5));
+        ASSERT_LT(row, 6u);
+        if (first[row] == x.size()) {
+            first[row] = i;
+            continue;
+        }
+        const std::size_t f = first[row];
+        EXPECT_NEAR(u[i].x(), u[f].x(), 1e-9) << "particle " << i << " row " << row;
+        EXPECT_NEAR(u[i].y(), u[f].y(), 1e-9) << "particle " << i << " row " << row;
+        EXPECT_NEAR(x[i].y(), x[f].y(), 1e-12) << "particle " << i << " row " << row;
+        EXPECT_NEAR(n[i], n[f], 1e-12 * n0) << "particle " << i << " row " << row;
+        EXPECT_NEAR(pr[i], pr[f], 1e-9 * std::abs(pr[f])) << "particle " << i << " row " << row;
+    }
+    for (std::size_t row = 0; row < 3; ++row) {
+        const std::size_t lo = first[row], hi = first[5 - row];
+        EXPECT_NEAR(u[lo].y(), -u[hi].y(), 1e-9) << "rows " << row << ", " << 5 - row;
+        EXPECT_NEAR(u[lo].x(), u[hi].x(), 1e-9) << "rows " << row << ", " << 5 - row;
+        EXPECT_LT(std::abs(u[lo].y()), 0.01) << "row " << row;
+    }
+    // The mid rows are far from the walls: moved by about u t + g t^2 / 2, all alike.
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        if (type[i] == code(ParticleType::Fluid) && std::abs(x[i].y() - 0.003) < 0.6 * dl) {
+            EXPECT_NEAR(u[i].x(), 1.0 + 2.0 * t, 0.05) << "particle " << i;
+        }
+    }
+    // The fixed walls stay at rest (and active).
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        if (type[i] != code(ParticleType::Fluid)) {
+            EXPECT_EQ(u[i], Vector::Zero()) << "particle " << i;
+            EXPECT_NE(type[i], code(ParticleType::Inactive)) << "particle " << i;
+        }
+    }
+}
+
+TEST(FvpSystem, PeriodicOneAndTwoThreadsAreBitwiseIdentical) {
+#ifndef _OPENMP
+    GTEST_SKIP() << "built without OpenMP";
+#endif
+    const Snapshot one = runChannel(1);
+    const Snapshot two = runChannel(2);
+    expectBitwiseEqual(one, two, "periodic, 1 vs 2 threads");
+}
+
+TEST(FvpSystem, PeriodicRestartContinuesBitwiseIdentically) {
+    registerCoreModels();
+    registerFvpModels();
+    const Snapshot straight = runChannel(1);
+    const ThreadCount tc(1);
+    const FvpSettings settings = settingsFrom(channelProperties, channelSchemes);
+    const StateReader initial = channelState();
+    FvpSystem first(settings, readFluidState(initial), maxDeltaT);
+    first.readState(initial, maxDeltaT);
+    const long half = nSteps / 2;
+    const double tHalf = run(first, 0.0, 1, half);
+    const auto file = tempFile("periodicRestart");
+    {
+        StateWriter w;
+        first.writeState(w);
+        w.write(file);
+    }
+    const StateReader r = StateReader::read(file);
+    std::filesystem::remove(file);
+    FvpSystem second(settings, readFluidState(r), maxDeltaT);
+    second.readState(r, maxDeltaT);
+    const double t2 = run(second, tHalf, half + 1, nSteps - half);
+    expectBitwiseEqual(straight, Snapshot::of(second, t2), "periodic restart vs straight run");
+}
+
+TEST(FvpSystem, PeriodicBoxErrorsSayWhatToChange) {
+    registerCoreModels();
+    registerFvpModels();
+    // A period shorter than 3 r_e = 9.3 mm.
+    try {
+        FvpSystem s(
+            settingsFrom("domain: { min: [0, -0.004], max: [0.009, 0.010] }\n"
+                         "periodic: [true, false]\n",
+                         channelSchemes),
+            readFluidState(sceneState("generators:\n  water:\n    type: fluidBlock\n"
+                                      "    fluidBlock: { min: [0, 0], max: [0.009, 0.006] }\n",
+                                      Vector(0, -0.004), Vector(0.009, 0.010))),
+            maxDeltaT);
+        ADD_FAILURE() << "no error for a period shorter than 3 r_e";
+    } catch (const InputError& e) {
+        const std::string m = e.paragraph();
+        EXPECT_NE(m.find("the period along x is 0.009 m, shorter than 2 r_e + one cell"),
+                  std::string::npos)
+            << m;
+        EXPECT_NE(m.find("lengthen the domain along x to at least 0.0093 m"), std::string::npos)
+            << m;
+    }
+    // Walls across the periodic axis: the tank's side walls lie outside the period box.
+    try {
+        FvpSystem s(settingsFrom(channelProperties, channelSchemes),
+                    readFluidState(sceneState(
+                        "generators:\n  walls:\n    type: tank\n"
+                        "    tank: { min: [0, 0], max: [0.012, 0.006], walls: [floor, left] }\n",
+                        Vector(-0.004, -0.004), Vector(0.012, 0.010))),
+                    maxDeltaT);
+        ADD_FAILURE() << "no error for walls across a periodic axis";
+    } catch (const InputError& e) {
+        const std::string m = e.paragraph();
+        EXPECT_NE(m.find("lies outside the periodic box"), std::string::npos) << m;
+        EXPECT_NE(m.find("walls: [floor, top]"), std::string::npos) << m;
     }
 }
 

@@ -5,8 +5,10 @@
 #include "libcore/error/Error.hpp"
 #include "libcore/neighbour/CellList.hpp"
 #include "libcore/neighbour/NeighbourList.hpp"
+#include "libcore/neighbour/PeriodicBox.hpp"
 #include "libcore/particles/ParticleSet.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #ifdef _OPENMP
@@ -14,6 +16,7 @@
 #endif
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -21,6 +24,7 @@
 #include <numeric>
 #include <random>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -675,6 +679,212 @@ TEST(NeighbourList, BuildTimeIsLinearInN) {
     EXPECT_LT(large.perParticle() / small.perParticle(), 3.0)
         << "per-particle time " << small.perParticle() * 1e9 << " ns at N = 4096, "
         << large.perParticle() * 1e9 << " ns at N = 32761";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Periodic boxes (minimum image)
+// ---------------------------------------------------------------------------------------------
+
+TEST(PeriodicBox, MinimumImageAndWrap) {
+    const PeriodicBox box(Vector(0.3, -1.0), Vector(10.3, 7.0), {true, false});
+    EXPECT_TRUE(box.any());
+    EXPECT_DOUBLE_EQ(box.length(0), 10.0);
+    // x: shifted into [-L/2, L/2]; y (not periodic): unchanged.
+    const Vector d = box.minimumImage(Vector(9.0, 20.0));
+    EXPECT_DOUBLE_EQ(d.x(), -1.0);
+    EXPECT_EQ(d.y(), 20.0);
+    EXPECT_DOUBLE_EQ(box.minimumImage(Vector(-23.5, 0.0)).x(), -3.5);
+    // Inside: bitwise unchanged; outside: the representative in [min, max).
+    const Vector inside(0.3 + 1e-9, 100.0);
+    EXPECT_EQ(box.wrap(inside), inside);
+    EXPECT_DOUBLE_EQ(box.wrap(Vector(10.8, 0.0)).x(), 0.8);
+    EXPECT_DOUBLE_EQ(box.wrap(Vector(-0.2, 0.0)).x(), 9.8);
+    EXPECT_DOUBLE_EQ(box.wrap(Vector(35.3, 0.0)).x(), 5.3);
+    EXPECT_EQ(box.wrap(Vector(10.3, 0.0)).x(), 0.3); // the max face is the min face
+    const double below = std::nextafter(0.3, -1.0);
+    const double w = box.wrap(Vector(below, 0.0)).x();
+    EXPECT_TRUE(w >= 0.3 && w < 10.3) << w;
+    EXPECT_TRUE(box.holds(Vector(10.3, -50.0)));
+    EXPECT_FALSE(box.holds(Vector(10.31, 0.0)));
+    // No periodic axis: the identity.
+    const PeriodicBox none;
+    EXPECT_FALSE(none.any());
+    EXPECT_EQ(none.minimumImage(Vector(9.0, 20.0)), Vector(9.0, 20.0));
+    EXPECT_EQ(none.wrap(Vector(-7.0, 3.0)), Vector(-7.0, 3.0));
+}
+
+/// Brute-force neighbour sets with minimum-image distances.
+std::vector<std::vector<Label>> bruteForcePeriodic(const std::vector<Vector>& x, double radius,
+                                                   const PeriodicBox& box) {
+    std::vector<std::vector<Label>> result(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i)
+        for (std::size_t j = 0; j < x.size(); ++j) {
+            if (j == i)
+                continue;
+            const Vector d = box.minimumImage(x[j] - x[i]);
+            if (std::sqrt(d.x() * d.x() + d.y() * d.y()) < radius)
+                result[i].push_back(static_cast<Label>(j));
+        }
+    return result;
+}
+
+void expectMatchesPeriodicBruteForce(const NeighbourList& list, const std::vector<Vector>& x,
+                                     double radius, const PeriodicBox& box) {
+    const auto expected = bruteForcePeriodic(x, radius, box);
+    ASSERT_EQ(list.size(), static_cast<Label>(x.size()));
+    Label total = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const auto il = static_cast<Label>(i);
+        const auto got = list.neighbours(il);
+        ASSERT_EQ(std::vector<Label>(got.begin(), got.end()), expected[i]) << "particle " << i;
+        total += static_cast<Label>(got.size());
+        const auto r = list.distances(il);
+        const auto sep = list.separations(il);
+        for (std::size_t p = 0; p < got.size(); ++p) {
+            const Vector d = box.minimumImage(x[static_cast<std::size_t>(got[p])] - x[i]);
+            EXPECT_EQ(sep[p].x(), d.x()) << "pair " << i << "," << got[p];
+            EXPECT_EQ(sep[p].y(), d.y()) << "pair " << i << "," << got[p];
+            EXPECT_EQ(r[p], std::sqrt(d.x() * d.x() + d.y() * d.y()));
+            EXPECT_LT(r[p], radius);
+            EXPECT_LE(std::abs(d.x()), 0.5 * box.length(0) + 1e-12);
+        }
+    }
+    EXPECT_EQ(list.totalPairs(), total);
+}
+
+TEST(NeighbourList, PeriodicMatchesMinimumImageBruteForce) {
+    struct Case {
+        Vector lo, hi;
+        std::array<bool, dim> periodic;
+        double radius, cellSize;
+        std::size_t n;
+    };
+    // Long boxes, boxes of a few cells (the +/-1 stencil wraps onto all cells of an axis), cells
+    // wider than the radius, one axis or both periodic.
+    const Case cases[] = {
+        {Vector(0.3, -1.0), Vector(20.3, 13.0), {true, false}, 3.1, 3.1, 900},
+        {Vector(0.3, -1.0), Vector(20.3, 13.0), {false, true}, 3.1, 3.1, 900},
+        {Vector(-5.0, -4.0), Vector(5.0, 9.5), {true, true}, 3.1, 3.1, 700},
+        {Vector(0.0, 0.0), Vector(9.4, 9.4), {true, true}, 3.1, 3.1, 300},   // 3 cells per axis
+        {Vector(0.0, 0.0), Vector(6.5, 30.0), {true, false}, 3.1, 3.1, 400}, // 2 cells along x
+        {Vector(0.0, 0.0), Vector(6.3, 6.3), {true, true}, 3.1, 4.0, 200},   // 1 cell per axis
+        {Vector(0.0, 0.0), Vector(25.0, 25.0), {true, true}, 2.0, 3.3, 800}, // cells > radius
+    };
+    std::uint64_t seed = 40;
+    for (const Case& c : cases) {
+        const PeriodicBox box(c.lo, c.hi, c.periodic);
+        // Points inside the box on periodic axes (some on the faces), beyond it on the others.
+        auto x = randomCloud(++seed, c.n, c.lo, c.hi);
+        x[0] = c.lo;
+        x[1] = c.hi;
+        x[2] = Vector(c.hi.x(), c.lo.y());
+        std::mt19937_64 rng(seed);
+        std::shuffle(x.begin(), x.end(), rng);
+        CellList cells;
+        cells.build(x, c.cellSize, box);
+        for (int k = 0; k < dim; ++k)
+            if (c.periodic[static_cast<std::size_t>(k)]) {
+                EXPECT_EQ(cells.origin()[k], c.lo[k]);
+                EXPECT_GE(cells.cellWidth(k), c.cellSize * (1.0 - 1e-15));
+                EXPECT_NEAR(cells.cellWidth(k) * static_cast<double>(cells.cellsPerAxis(k)),
+                            c.hi[k] - c.lo[k], 1e-12);
+            }
+        NeighbourList list;
+        list.build(cells, x, c.radius);
+        SCOPED_TRACE(fmt::format("box [{}, {}] x [{}, {}], r = {}, h = {}", c.lo.x(), c.hi.x(),
+                                 c.lo.y(), c.hi.y(), c.radius, c.cellSize));
+        expectMatchesPeriodicBruteForce(list, x, c.radius, box);
+        // Reordered by cell, the neighbours come out ascending without the per-particle sort.
+        const auto y = applyOrder(x, cells.sortedOrder());
+        cells.build(y, c.cellSize, box);
+        list.build(cells, y, c.radius);
+        expectMatchesPeriodicBruteForce(list, y, c.radius, box);
+    }
+}
+
+TEST(NeighbourList, FullyPeriodicLatticeHasNoBoundary) {
+    // Every node of a 12 x 10 lattice in its own period box has the 28 neighbours of an
+    // interior node at r_e = 3.1 dl, with the separations of the infinite lattice.
+    const double dl = 1e-3;
+    const auto x = lattice(12, 10, dl, Vector(0.5 * dl, 0.5 * dl));
+    const PeriodicBox box(Vector::Zero(), Vector(12 * dl, 10 * dl), {true, true});
+    CellList cells;
+    cells.build(x, 3.1 * dl, box);
+    NeighbourList list;
+    list.build(cells, x, 3.1 * dl);
+    for (Label i = 0; i < list.size(); ++i) {
+        ASSERT_EQ(list.count(i), 28) << "particle " << i;
+        Vector sum = Vector::Zero();
+        for (const Vector& d : list.separations(i))
+            sum += d;
+        EXPECT_NEAR(sum.norm(), 0.0, 1e-15) << "particle " << i;
+    }
+    // Periodic in x only: the rows at y = 0.5 dl and 9.5 dl miss the rows beyond, nothing else.
+    const PeriodicBox xOnly(Vector::Zero(), Vector(12 * dl, 10 * dl), {true, false});
+    cells.build(x, 3.1 * dl, xOnly);
+    list.build(cells, x, 3.1 * dl);
+    for (Label i = 0; i < list.size(); ++i) {
+        const double y = x[static_cast<std::size_t>(i)].y();
+        if (y > 3.0 * dl && y < 7.0 * dl)
+            EXPECT_EQ(list.count(i), 28) << "particle " << i;
+        else
+            EXPECT_LT(list.count(i), 28) << "particle " << i;
+    }
+}
+
+TEST(NeighbourList, PeriodicRejectsShortPeriodsAndPointsOutsideTheBox) {
+    const PeriodicBox box(Vector::Zero(), Vector(6.2, 20.0), {true, false});
+    std::vector<Vector> x = {Vector(1.0, 1.0), Vector(5.0, 2.0)};
+    CellList cells;
+    cells.build(x, 3.1, box);
+    NeighbourList list;
+    EXPECT_THROW(list.build(cells, x, 3.1), Error); // L = 2 r: the image is not unique
+    x.push_back(Vector(6.3, 0.0));
+    EXPECT_THROW(cells.build(x, 3.1, box), Error);
+    x.back() = Vector(-0.01, 0.0);
+    EXPECT_THROW(cells.build(x, 3.1, box), Error);
+    x.back() = Vector(3.0, -100.0); // the non-periodic axis is not bounded by the box
+    EXPECT_NO_THROW(cells.build(x, 3.1, box));
+}
+
+TEST(NeighbourList, PeriodicIdenticalForAnyThreadCount) {
+#ifndef _OPENMP
+    GTEST_SKIP() << "built without OpenMP";
+#else
+    const PeriodicBox box(Vector::Zero(), Vector(120.0, 90.0), {true, true});
+    auto x = lattice(120, 90, 1.0, Vector(0.5, 0.5), 0.3, 9);
+    for (auto& p : x)
+        p = box.wrap(p);
+    std::mt19937_64 rng(13);
+    std::shuffle(x.begin(), x.end(), rng);
+    const int saved = omp_get_max_threads();
+    const auto run = [&](int threads) {
+        omp_set_num_threads(threads);
+        CellList cells;
+        cells.build(x, 3.1, box);
+        NeighbourList list;
+        list.build(cells, x, 3.1);
+        return std::tuple(
+            std::vector<Label>(list.offsets().begin(), list.offsets().end()),
+            std::vector<Label>(list.indices().begin(), list.indices().end()),
+            std::vector<double>(list.distances().begin(), list.distances().end()),
+            std::vector<Vector>(list.separations().begin(), list.separations().end()));
+    };
+    const auto one = run(1);
+    const auto two = run(2);
+    const auto three = run(3);
+    omp_set_num_threads(saved);
+    for (const auto* other : {&two, &three}) {
+        EXPECT_TRUE(bitwiseEqual<Label>(std::get<0>(one), std::get<0>(*other)));
+        EXPECT_TRUE(bitwiseEqual<Label>(std::get<1>(one), std::get<1>(*other)));
+        EXPECT_TRUE(bitwiseEqual<double>(std::get<2>(one), std::get<2>(*other)));
+        EXPECT_TRUE(bitwiseEqual<Vector>(std::get<3>(one), std::get<3>(*other)));
+    }
+    // Fully periodic jittered lattice: nobody is short of neighbours.
+    const auto& offsets = std::get<0>(one);
+    for (std::size_t i = 0; i + 1 < offsets.size(); ++i)
+        ASSERT_GE(offsets[i + 1] - offsets[i], 18) << "particle " << i;
+#endif
 }
 
 } // namespace
