@@ -6,6 +6,7 @@
 #include "libfvp/functionObjects/FluidStatistics.hpp"
 #include "libfvp/functionObjects/PressureProbes.hpp"
 #include "libfvp/functionObjects/SurfaceElevation.hpp"
+#include "libfvp/functionObjects/VelocityProfile.hpp"
 #include "libfvp/functionObjects/SurgeFront.hpp"
 #include "libfvp/functionObjects/WallForces.hpp"
 #include "libfvp/kernel/FvpAsin.hpp"
@@ -56,6 +57,7 @@ void registerFvpModels() {
     fluidFunctions.add<functionObjects::WallForces>("wallForces");
     fluidFunctions.add<functionObjects::FluidStatistics>("fluidStatistics");
     fluidFunctions.add<functionObjects::SurfaceElevation>("surfaceElevation");
+    fluidFunctions.add<functionObjects::VelocityProfile>("velocityProfile");
 
     // particleGen generators (family particleGenerator, METHOD §5.3, §5.4).
     auto& generators = SceneGenerator::Factory::instance();

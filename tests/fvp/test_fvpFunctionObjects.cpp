@@ -15,6 +15,7 @@
 #include "libfvp/functionObjects/PressureProbes.hpp"
 #include "libfvp/functionObjects/SurfaceElevation.hpp"
 #include "libfvp/functionObjects/SurgeFront.hpp"
+#include "libfvp/functionObjects/VelocityProfile.hpp"
 #include "libfvp/functionObjects/WallForces.hpp"
 #include "libfvp/particles/ParticleType.hpp"
 #include "libfvp/registerFvpModels.hpp"
@@ -42,6 +43,7 @@ using functionObjects::FluidStatistics;
 using functionObjects::PressureProbes;
 using functionObjects::SurfaceElevation;
 using functionObjects::SurgeFront;
+using functionObjects::VelocityProfile;
 using functionObjects::WallForces;
 
 constexpr double dl = 1.0e-3;
@@ -567,6 +569,36 @@ TEST(FvpFunctionObjects, BadInputIsRefused) {
             }
         }
     }
+}
+
+// -- velocityProfile ------------------------------------------------------------------------------
+
+TEST(FvpFunctionObjects, VelocityProfileAveragesTheFluidOfEachBin) {
+    Particles ps;
+    // Rows y = (j + 1/2) dl, j = 0..3, three particles each, u_x = j + 1 (+/- 0.5 in the row).
+    for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 3; ++i)
+            ps.add(Vector((i + 0.5) * dl, (j + 0.5) * dl), ParticleType::Fluid, n0, 0.0,
+                   Vector(j + 1.0 + 0.5 * (i - 1), 7.0));
+    ps.add(Vector(0.5 * dl, 0.5 * dl), ParticleType::Wall, n0, 0.0,
+           Vector(100.0, 0.0)); // not fluid
+    ps.add(Vector(3.5 * dl, -0.5 * dl), ParticleType::Fluid, n0, 0.0, Vector(100.0, 0.0)); // below
+    ps.add(Vector(3.5 * dl, 5.0 * dl), ParticleType::Fluid, n0, 0.0, Vector(100.0, 0.0));  // = max
+    const auto& x = ps.set.get<Vector>(field::position);
+    const auto& u = ps.set.get<Vector>(field::velocity);
+    const auto u4 = VelocityProfile::profile(x, u, ps.type(), 1, 0, 0.0, 5.0 * dl, 5);
+    ASSERT_EQ(u4.size(), 5u);
+    for (int j = 0; j < 4; ++j)
+        EXPECT_DOUBLE_EQ(u4[static_cast<std::size_t>(j)], j + 1.0) << "bin " << j;
+    EXPECT_TRUE(std::isnan(u4[4])); // empty bin
+    // The other component, two bins.
+    const auto v = VelocityProfile::profile(x, u, ps.type(), 1, 1, 0.0, 4.0 * dl, 2);
+    EXPECT_DOUBLE_EQ(v[0], 7.0);
+    EXPECT_DOUBLE_EQ(v[1], 7.0);
+    // Binned along x: columns i, each the mean over the rows, 2.5 + 0.5 (i - 1).
+    const auto ux = VelocityProfile::profile(x, u, ps.type(), 0, 0, 0.0, 3.0 * dl, 3);
+    for (int i = 0; i < 3; ++i)
+        EXPECT_DOUBLE_EQ(ux[static_cast<std::size_t>(i)], 2.5 + 0.5 * (i - 1)) << "bin " << i;
 }
 
 // -- surfaceElevation -----------------------------------------------------------------------------
