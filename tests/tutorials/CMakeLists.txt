@@ -28,5 +28,12 @@ add_test(NAME tutorial.fvp.damBreakPlate
             short/postProcessing/front/0/surgeFront.dat short/postProcessing/height/0/columnHeight.dat
             short/postProcessing/probes/0/pressureProbes.dat short/postProcessing/walls/0/wallForces.dat
             short/postProcessing/fluid/0/fluidStatistics.dat)
+add_test(NAME tutorial.fvp.poiseuille
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}/tutorials/fvp/poiseuille
+            RESOLUTIONS=20 END_TIME=0.03
+            results.md poiseuille.png poiseuille-20/log.fvpFlow poiseuille-20/VTK/poiseuille-20.pvd
+            poiseuille-20/postProcessing/profile/0/velocityProfile.dat
+            poiseuille-20/postProcessing/fluid/0/fluidStatistics.dat)
 set_tests_properties(tutorial.fvp.hydrostaticTank tutorial.fvp.damBreak tutorial.fvp.damBreakPlate
+    tutorial.fvp.poiseuille
     PROPERTIES LABELS tutorials TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=1;${tutorial_path}")
