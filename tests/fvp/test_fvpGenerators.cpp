@@ -1,7 +1,8 @@
 // particleGen generators of libfvp (METHOD §5.3, §5.4): fluidBlock, tank and plate place their
 // particles on the cell-centred lattice — the paper's water column has 60 x 120 particles, the
 // tank's wall layer lies dl/2 outside the physical wall and its dummy layers beyond, the corners
-// are filled as square rings, the plate stands on the floor without overlapping it — refuse
+// are filled as square rings, the plate stands on the floor without overlapping it, a tank and
+// a fluid block with lines dl/2 inside the plates make a channel with wall rows on them — refuse
 // boxes that are not whole cells, and the overlap search finds the first close pair. The
 // initial state round-trips through a state file.
 #include "libcore/config/Dictionary.hpp"
@@ -209,6 +210,42 @@ TEST(FvpGenerators, TankWithTopAndTwoWallLayers) {
                          "0.02], walls: [floor, floor] }\n")
                   .find("listed twice"),
               std::string::npos);
+}
+
+TEST(FvpGenerators, ChannelWithWallRowsOnThePlates) {
+    // tutorials/fvp/poiseuille: plates y = 0 and y = L = 20 dl, a period of 12 dl along x. The
+    // tank and the fluid block get the lines y = dl/2 and L - dl/2, so that the tank's wall rows
+    // (dl/2 outside its lines) lie on the plates and 19 fluid rows at y = dl .. 19 dl fill the
+    // gap; every particle lies in [0, 12 dl) along x (the periodic box), one lattice throughout.
+    const double L = 20 * dl;
+    const Scene s = generate(
+        fmt::format("generators:\n"
+                    "  water:\n    type: fluidBlock\n"
+                    "    fluidBlock: {{ min: [0, {0}], max: [{1}, {2}] }}\n"
+                    "  walls:\n    type: tank\n"
+                    "    tank: {{ min: [0, {0}], max: [{1}, {2}], walls: [floor, top] }}\n",
+                    0.5 * dl, 12 * dl, L - 0.5 * dl));
+    ASSERT_EQ(s.groups, (std::vector<std::string>{"walls.floor", "walls.top"}));
+    std::map<long, std::map<std::int32_t, int>> rows; // row y/dl -> type -> count
+    for (const auto& p : s.particles) {
+        const double k = p.position.y() / dl;
+        ASSERT_NEAR(k, std::round(k), 1e-9) << "not on a row y = k dl: " << p.position.y();
+        EXPECT_GE(p.position.x(), 0.0);
+        EXPECT_LT(p.position.x(), 12 * dl);
+        ++rows[std::lround(k)][p.type];
+    }
+    ASSERT_EQ(rows.size(), 19u + 2u * 3u); // 19 fluid rows, wall + 2 dummy rows per plate
+    for (const auto& [k, types] : rows) {
+        const std::int32_t expected = k >= 1 && k <= 19     ? code(ParticleType::Fluid)
+                                      : (k == 0 || k == 20) ? code(ParticleType::Wall)
+                                                            : code(ParticleType::Dummy);
+        ASSERT_EQ(types.size(), 1u) << "row " << k;
+        EXPECT_EQ(types.begin()->first, expected) << "row " << k;
+        EXPECT_EQ(types.begin()->second, 12) << "row " << k;
+    }
+    EXPECT_EQ(rows.begin()->first, -2);
+    EXPECT_EQ(rows.rbegin()->first, 22);
+    EXPECT_EQ(firstParticleOverlap(s.particles, 0.999 * dl).first, -1);
 }
 
 TEST(FvpGenerators, PlateStandsOnTheFloorBesideTheWater) {
