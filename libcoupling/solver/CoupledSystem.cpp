@@ -261,6 +261,7 @@ void CoupledSystem::moveBodies(double t, double dt, long stepIndex) {
             bf.position[bi] += dt * bf.velocity[bi];
             bf.angle[bi] += dt * bf.angularVelocity[bi];
         }
+        dem_->observe(t + dt); // arrival monitors see the bodies once per fluid step
     }
     BodyForceFields forces = BodyForceFields::add(dem_->bodies());
     for (Label b = 0; b < bodyCount(); ++b) {

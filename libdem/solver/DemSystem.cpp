@@ -426,15 +426,9 @@ void DemSystem::advance(double t, double dt, long step) {
     stats_ = StepStats{};
     stats_.subSteps = k;
     stepNow_ = h;
-    const double tol = eventTolerance * dtDem_;
     for (long s = 0; s < k; ++s) {
         const double ts = t + static_cast<double>(s) * h;
-        for (std::size_t w = 0; w < walls_.size(); ++w) {
-            const Wall& wall = walls_[w];
-            wallNow_[w] =
-                WallState{wall.startAt(ts), wall.endAt(ts), wall.motion->velocity(ts + tol),
-                          wall.motion->present(ts + tol)};
-        }
+        updateWalls(ts);
         if (needRebuild_) {
             std::optional<Timers::Scope> scope;
             if (timers_)
@@ -717,6 +711,22 @@ void DemSystem::badBody(Label b, const std::string& what, long step, double t) c
         "check the walls that should hold it; a too stiff contact or too "
         "large deltaT (see the contact time printed at start-up) makes the "
         "DEM unstable");
+}
+
+void DemSystem::updateWalls(double t) {
+    const double tol = eventTolerance * dtDem_;
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+        const Wall& wall = walls_[w];
+        wallNow_[w] = WallState{wall.startAt(t), wall.endAt(t), wall.motion->velocity(t + tol),
+                                wall.motion->present(t + tol)};
+    }
+}
+
+void DemSystem::observe(double t) {
+    stats_ = StepStats{};
+    updateWalls(t);
+    if (!monitors_.empty())
+        evaluateMonitors(t);
 }
 
 void DemSystem::evaluateMonitors(double t) {

@@ -114,6 +114,9 @@ public:
     /// the PMS projection hands over, so the sub-steps integrate contact forces only.
     void setGravityInLoop(bool on) { gravityInLoop_ = on; }
     bool gravityInLoop() const { return gravityInLoop_; }
+    /// Bodies moved by someone else (the coupling without collisions): evaluate the arrival
+    /// monitors at time t, with the walls where they are then. No contact forces.
+    void observe(double t);
     /// Replace the inertia of body i (kg m) by the coupling's convention (METHOD §9 item 3).
     void setInertia(Label i, double inertia);
 
@@ -185,6 +188,7 @@ private:
     void sumForces();
     void integrate(double t, double h, long step);
     void evaluateMonitors(double t);
+    void updateWalls(double t);
     [[noreturn]] void badBody(Label i, const std::string& what, long step, double t) const;
 
     // Settings.
