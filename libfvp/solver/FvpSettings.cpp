@@ -160,6 +160,11 @@ ParameterSchema FvpSettings::schemesSchema() {
         .range(0.0, 1.0)
         .doc("restitution of the approach velocity");
     s.dict("collision", collision).doc("collision limiter of close fluid pairs");
+    s.boolean("wallGuard")
+        .defaultValue(true)
+        .doc("a fluid particle found behind the face of a wall or plate particle (it went through "
+             "the wall row: squeezed by a body or at high speed) is put back dl/2 in front of it, "
+             "its velocity into the wall removed; it never acts on fluid in front of the walls");
     auto step = sub("timeStep");
     step->real("courant")
         .defaultValue(0.2)
@@ -250,6 +255,7 @@ FvpSettings FvpSettings::fromValues(ParameterValues properties, ParameterValues 
     s.collision = collision.boolean("enabled");
     s.collisionDistance = collision.real("distance");
     s.collisionRestitution = collision.real("restitution");
+    s.wallGuard = schemes.boolean("wallGuard");
     const auto& step = schemes.dict("timeStep");
     s.courant = step.real("courant");
     s.recoverySteps = step.integer("recoverySteps");

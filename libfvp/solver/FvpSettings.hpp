@@ -33,6 +33,7 @@
 //     dummyPressure: false            # hydrostatic dummy pressure in grad p         (METHOD §5.3)
 //     viscosity: implicit             # implicit | explicit | none                  (METHOD §4.3)
 //     collision: { enabled: true, distance: 0.5, restitution: 0.2 }               (METHOD §12)
+//     wallGuard: true                 # fluid that went through a wall row is put back  [ours]
 //     timeStep: { courant: 0.2, recoverySteps: 20, advection: 0 }                 (METHOD §6.2)
 //
 // system/fvpSolution.yaml
@@ -97,7 +98,8 @@ struct FvpSettings {
     bool collision = true;
     double collisionDistance = 0.5; ///< / dl
     double collisionRestitution = 0.2;
-    double courant = 0.2; ///< epsilon of eq. 21
+    bool wallGuard = true; ///< fluid behind a wall particle's face is put back
+    double courant = 0.2;  ///< epsilon of eq. 21
     long recoverySteps = 20;
     double advectionLimit = 0; ///< max |u| dt / dl (0: off)
 

@@ -758,6 +758,51 @@ void FvpSystem::collide() {
     report_.collisions = count;
 }
 
+void FvpSystem::guardWalls() {
+    // [ours] A fluid particle just behind the face line of a wall or plate particle,
+    // -dl < (x_i - x_j).n_j < 0 with n_j the face normal into the fluid (a step moves less
+    // than dl/2, so a crossing is caught there; fluid on the far side of a plate lies beyond its
+    // dummy layers, d <= -2.5 dl, and is left alone), has gone through the wall row (squeezed
+    // between a body and the wall, or too fast for one step); behind the row the dummies carry
+    // no pressure, so nothing would bring it back and it would leave the tank. It is put back
+    // dl/2 in front of the deepest such wall particle and loses its velocity into the wall
+    // (relative to the wall's). A particle in front of every wall row is never touched, so runs
+    // without penetration are unchanged. Uses the step's neighbour list and normals.
+    const std::size_t n = at(particles_.size());
+    const auto offsets = neighbours_.offsets();
+    const auto idx = neighbours_.indices();
+    const std::int32_t fluid = static_cast<std::int32_t>(ParticleType::Fluid);
+    const double half = 0.5 * constants_.spacing;
+    Label count = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (f_->type[i] != fluid)
+            continue;
+        double deepest = 0.0;
+        std::size_t wall = n;
+        for (Label q = offsets[i]; q < offsets[i + 1]; ++q) {
+            const std::size_t j = at(idx[at(q)]);
+            if (f_->type[j] == static_cast<std::int32_t>(ParticleType::Inactive) ||
+                !enters(Sum::Pressure, f_->type[j]) || moves(static_cast<Label>(j)) ||
+                normal_[j].squaredNorm() == 0.0)
+                continue;
+            const double d = box_.minimumImage(f_->position[i] - f_->position[j]).dot(normal_[j]);
+            if (d < deepest && d > -constants_.spacing) {
+                deepest = d;
+                wall = j;
+            }
+        }
+        if (wall == n)
+            continue;
+        const Vector& nf = normal_[wall];
+        f_->position[i] = box_.wrap(f_->position[i] + (half - deepest) * nf);
+        const double into = (f_->velocity[i] - f_->velocity[wall]).dot(nf);
+        if (into < 0.0)
+            f_->velocity[i] -= into * nf;
+        ++count;
+    }
+    report_.wallGuards = count;
+}
+
 void FvpSystem::computeBoundaryForces() {
     // Force of the fluid on each boundary group, per unit depth:
     //   pressure: the pressure of each wall/plate particle acting on its cell face,
@@ -923,6 +968,8 @@ void FvpSystem::finishStep(double t, double dt, long stepIndex) {
     std::copy(f_->velocity.begin(), f_->velocity.end(), uStar_.begin());
     if (settings_.collision)
         collide();
+    if (settings_.wallGuard)
+        guardWalls();
     checkFinite(t + dt, stepIndex);
     double umax = 0.0;
     for (std::size_t i = 0; i < n; ++i)

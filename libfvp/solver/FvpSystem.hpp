@@ -70,6 +70,7 @@ struct FvpStepReport {
     Label unknowns = 0;                    ///< PPE unknowns of the last corrector
     Label surfaceParticles = 0;
     Label collisions = 0;
+    Label wallGuards = 0;               ///< fluid particles put back in front of a wall
     double maxSpeed = 0.0;              ///< m/s
     Vector maxSpeedAt = Vector::Zero(); ///< where, m
 };
@@ -146,6 +147,7 @@ private:
     void solveVelocity(double dt, double t, long stepIndex);
     void extrapolateDummyPressure();
     void collide();
+    void guardWalls();
     void computeBoundaryForces();
     void boundaryNormals(std::vector<Vector>& out) const;
     Vector normalVelocity(std::size_t i) const;
