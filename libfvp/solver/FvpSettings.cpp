@@ -20,6 +20,7 @@ using enumWords::words;
 
 constexpr std::array<const char*, 6> ppeSourceWords{"div_paper", "div_proj", "pnd",
                                                     "blend",     "hs",       "hs_ecs"};
+constexpr std::array<const char*, 2> projectionWords{"approximate", "consistent"};
 constexpr std::array<const char*, 3> viscosityWords{"implicit", "explicit", "none"};
 
 std::shared_ptr<ParameterSchema> sub(const std::string& title) {
@@ -36,6 +37,15 @@ std::vector<std::string> ppeSourceNames() {
 }
 PpeSource parsePpeSource(const std::string& word) {
     return parse<PpeSource>(word, ppeSourceWords, "PPE source (ppe.source)");
+}
+const char* toString(Projection p) {
+    return projectionWords[static_cast<std::size_t>(p)];
+}
+std::vector<std::string> projectionNames() {
+    return words(projectionWords);
+}
+Projection parseProjection(const std::string& word) {
+    return parse<Projection>(word, projectionWords, "projection (ppe.projection)");
 }
 const char* toString(ViscosityTreatment v) {
     return viscosityWords[static_cast<std::size_t>(v)];
@@ -77,6 +87,25 @@ ParameterSchema FvpSettings::schemesSchema() {
         .options(gradientFormNames())
         .defaultValue("pmin")
         .doc("form of the pressure gradient (METHOD §3.1); div u uses diff");
+    {
+        std::vector<std::string> forms{"same"};
+        for (const std::string& f : gradientFormNames())
+            forms.push_back(f);
+        s.word("surfacePressureGradient")
+            .options(forms)
+            .defaultValue("same")
+            .doc("form of the pressure gradient at free-surface particles and their neighbours "
+                 "within r_e (same: pressureGradient); `pressureGradient: corrected` with "
+                 "`pmin` here is exact for any linear (hydrostatic) pressure in the bulk and "
+                 "keeps the repulsive pmin form where the tensile instability lives");
+    }
+    s.boolean("hydrostaticSplit")
+        .defaultValue(false)
+        .doc("apply pressureGradient to the dynamic pressure p - rho_l g.r and the corrected "
+             "gradient (exact for linear fields) to rho_l g.r: with pmin, p^_i becomes "
+             "rho_l g.r_i + min_j (p_j - rho_l g.r_j), so a hydrostatic field gives no repulsion "
+             "(whose negative shear stiffness makes the square lattice unstable) while dynamic "
+             "pressure keeps the pmin stabilisation");
     s.word("gradientDensity")
         .options(gradientDensityNames())
         .defaultValue("pair")
@@ -109,6 +138,14 @@ ParameterSchema FvpSettings::schemesSchema() {
     ppe->boolean("clipNegative")
         .defaultValue(true)
         .doc("set negative pressures to 0 after the solve (METHOD §4.1)");
+    ppe->word("projection")
+        .options(projectionNames())
+        .defaultValue("approximate")
+        .doc("approximate: L p = div u~ / dt, which leaves a residual divergence because L is "
+             "not div of the pressure gradient (METHOD §4.1-4.2); consistent: the PPE source "
+             "also carries the defect L p_k + div a^p(p_k) of the latest pressure, so the PISO "
+             "correctors converge to div u** = 0 with the operators used (div_paper, div_proj, "
+             "blend)");
     s.dict("ppe", ppe).doc("pressure Poisson equation");
     auto surface = sub("freeSurface");
     surface->real("beta").defaultValue(0.97).range(0.5, 1.0).doc(
@@ -196,6 +233,11 @@ FvpSettings FvpSettings::fromValues(ParameterValues properties, ParameterValues 
 
     s.kernel = schemes.model("kernel");
     s.pressureGradient = parseGradientForm(schemes.word("pressureGradient"));
+    s.hydrostaticSplit = schemes.boolean("hydrostaticSplit");
+    if (schemes.word("surfacePressureGradient") != "same") {
+        s.hasSurfaceGradient = true;
+        s.surfaceGradient = parseGradientForm(schemes.word("surfacePressureGradient"));
+    }
     s.gradientDensity = parseGradientDensity(schemes.word("gradientDensity"));
     s.laplacianNormalisation = parseLaplacianNormalisation(schemes.word("laplacianNormalisation"));
     s.wallSlip = parseWallSlip(schemes.word("wallSlip"));
@@ -205,6 +247,7 @@ FvpSettings FvpSettings::fromValues(ParameterValues properties, ParameterValues 
     s.ppeGamma = ppe.real("gamma");
     s.compressibility = ppe.real("compressibility");
     s.clipNegative = ppe.boolean("clipNegative");
+    s.projection = parseProjection(ppe.word("projection"));
     const auto& surface = schemes.dict("freeSurface");
     s.beta = surface.real("beta");
     if (surface.isSet("kernel")) {

@@ -22,11 +22,14 @@
 // system/fvpSchemes.yaml (every entry optional)
 //     kernel: { type: fvpAsin, fvpAsin: { reOverDl: 3.1 } }
 //     pressureGradient: pmin          # pmin | diff | paper_literal | corrected     (METHOD §3.1)
+//     surfacePressureGradient: same   # same | pmin | diff | ...: the form within r_e of
+//                                     # a free-surface particle
 //     gradientDensity: pair           # pair | own
 //     laplacianNormalisation: paper   # paper | lattice                             (METHOD §3.3)
 //     wallSlip: noslip                # noslip | freeslip                           (METHOD §3.5)
 //     nCorrectors: 3                  # PISO iterations K_piso                      (METHOD §6.3)
-//     ppe: { source: div_proj, gamma: 0.01, compressibility: 0, clipNegative: true }  (§4.1-4.2)
+//     ppe: { source: div_proj, gamma: 0.01, compressibility: 0, clipNegative: true,
+//            projection: approximate }                                            (§4.1-4.2)
 //     freeSurface: { beta: 0.97, neighbourRatio: 0, centroidShift: 0 }   (METHOD §5.1)
 //       # kernel: { type: fvpAsin, fvpAsin: { reOverDl: 2.1 } }   (own n_i for detection only)
 //     dummyPressure: false            # hydrostatic dummy pressure in grad p         (METHOD §5.3)
@@ -52,12 +55,19 @@ class Case;
 
 /// `ppe.source` (METHOD §4.2).
 enum class PpeSource { DivPaper, DivProj, Pnd, Blend, Hs, HsEcs };
+/// `ppe.projection`: approximate (L p = div u~ / dt, METHOD §4.1-4.2) or consistent (plus the
+/// defect L p_k + div a^p(p_k) of the latest pressure, so that div u** = 0 with the operators
+/// used; FvpSystem::addProjectionDefect).
+enum class Projection { Approximate, Consistent };
 /// `viscosity` (METHOD §4.3).
 enum class ViscosityTreatment { Implicit, Explicit, None };
 
 const char* toString(PpeSource s);
 std::vector<std::string> ppeSourceNames();
 PpeSource parsePpeSource(const std::string& word);
+const char* toString(Projection p);
+std::vector<std::string> projectionNames();
+Projection parseProjection(const std::string& word);
 const char* toString(ViscosityTreatment v);
 std::vector<std::string> viscosityTreatmentNames();
 ViscosityTreatment parseViscosityTreatment(const std::string& word);
@@ -74,6 +84,12 @@ struct FvpSettings {
     // system/fvpSchemes.yaml
     ModelChoice kernel;
     GradientForm pressureGradient = GradientForm::Pmin;
+    /// split p = (p - rho g.r) + rho g.r: pressureGradient acts on the dynamic part, the
+    /// hydrostatic part rho g.r takes the corrected gradient (exact for linear fields)
+    bool hydrostaticSplit = false;
+    /// form of the particles within r_e of a free-surface particle (none: pressureGradient)
+    bool hasSurfaceGradient = false;
+    GradientForm surfaceGradient = GradientForm::Pmin;
     GradientDensity gradientDensity = GradientDensity::Pair;
     LaplacianNormalisation laplacianNormalisation = LaplacianNormalisation::Paper;
     WallSlip wallSlip = WallSlip::NoSlip;
@@ -82,6 +98,7 @@ struct FvpSettings {
     double ppeGamma = 0.01;     ///< gamma of pnd / blend, 1
     double compressibility = 0; ///< alpha_c, 1/Pa
     bool clipNegative = true;
+    Projection projection = Projection::Approximate;
     bool dummyPressure = false;    ///< dummy particles carry p_W + rho g.(r_D - r_W) in grad p
     double beta = 0.97;            ///< free surface: n_i < beta n0
     bool hasSurfaceKernel = false; ///< a separate kernel for the surface number density

@@ -349,6 +349,13 @@ void FvpSystem::detectSurface() {
     for (std::size_t i = 0; i < n; ++i)
         count += surface_[i];
     report_.surfaceParticles = count;
+    nearSurface_.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        std::uint8_t near = surface_[i];
+        for (Label q = offsets[i]; q < offsets[i + 1] && !near; ++q)
+            near = surface_[at(idx[at(q)])];
+        nearSurface_[i] = near;
+    }
 }
 
 void FvpSystem::provisionalVelocity(double dt, std::span<const Vector> uStar) {
@@ -426,6 +433,9 @@ void FvpSystem::ppeSource(double dt, long corrector) {
         break;
     }
     }
+    if (settings_.projection == Projection::Consistent &&
+        (kind == PpeSource::DivPaper || kind == PpeSource::DivProj || kind == PpeSource::Blend))
+        addProjectionDefect();
 }
 
 NumericalError FvpSystem::solverError(const char* system, const LinearSolveReport& r, double t,
@@ -500,15 +510,7 @@ void FvpSystem::solveVelocity(double dt, double t, long stepIndex) {
     accel_.resize(n);
     {
         auto scope = timed(timers_, "assembly");
-        if (settings_.dummyPressure) {
-            extrapolateDummyPressure();
-            const Stencil full(neighbours_, w_, gradientTypes_);
-            ops::pressureAcceleration(full, coeffs_, settings_.pressureGradient,
-                                      settings_.gradientDensity, gradientPressure_, rho_, accel_);
-        } else {
-            ops::pressureAcceleration(st, coeffs_, settings_.pressureGradient,
-                                      settings_.gradientDensity, f_->pressure, rho_, accel_);
-        }
+        pressureAccelerationOf(f_->pressure, accel_);
     }
     const bool viscous = settings_.viscosity > 0.0;
     if (settings_.viscosityTreatment != ViscosityTreatment::Implicit || !viscous) {
@@ -576,12 +578,86 @@ void FvpSystem::solveVelocity(double dt, double t, long stepIndex) {
     }
 }
 
-void FvpSystem::extrapolateDummyPressure() {
+void FvpSystem::pressureAccelerationOf(std::span<const double> p, std::vector<Vector>& a) {
+    a.resize(p.size());
+    std::span<const double> pg = p;
+    std::span<const std::int32_t> types = f_->type;
+    if (settings_.dummyPressure) {
+        extrapolateDummyPressure(p);
+        pg = gradientPressure_;
+        types = gradientTypes_;
+    }
+    const Stencil st(neighbours_, w_, types);
+    if (settings_.hydrostaticSplit) {
+        // p = q + h, h = rho_l g.r on the current positions r*: the form acts on q, the
+        // corrected gradient on h (rho_l g exactly wherever B_i is regular).
+        const std::size_t n = pg.size();
+        pDynamic_.resize(n);
+        pHydro_.resize(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            pHydro_[i] = settings_.density * settings_.gravity.dot(xStar_[i]);
+            pDynamic_[i] = pg[i] - pHydro_[i];
+        }
+        accelHydro_.resize(n);
+        ops::pressureAcceleration(st, coeffs_, GradientForm::Corrected, settings_.gradientDensity,
+                                  pHydro_, rho_, accelHydro_);
+        ops::pressureAcceleration(st, coeffs_, settings_.pressureGradient,
+                                  settings_.gradientDensity, pDynamic_, rho_, a);
+        for (std::size_t i = 0; i < n; ++i)
+            a[i] += accelHydro_[i];
+    } else {
+        ops::pressureAcceleration(st, coeffs_, settings_.pressureGradient,
+                                  settings_.gradientDensity, pg, rho_, a);
+    }
+    if (settings_.hasSurfaceGradient &&
+        (settings_.hydrostaticSplit || settings_.surfaceGradient != settings_.pressureGradient)) {
+        accelSurface_.resize(p.size());
+        ops::pressureAcceleration(st, coeffs_, settings_.surfaceGradient, settings_.gradientDensity,
+                                  pg, rho_, accelSurface_);
+        for (std::size_t i = 0; i < a.size(); ++i)
+            if (nearSurface_[i])
+                a[i] = accelSurface_[i];
+    }
+}
+
+void FvpSystem::addProjectionDefect() {
+    // Consistent projection [ours, the corrector of Issa's PISO, METHOD §6.3]: the PPE operator
+    // L (eq. 20) is not the divergence of the pressure acceleration that moves the particles
+    // (L != D G: kappa_L, the wider stencil of D G, and at walls the flux of L is r/R times
+    // that of D G), so L p = div(u~)/dt leaves a residual divergence div(u~ + dt a^p(p)) != 0
+    // every step; at a floor it is a steady inflow of ~0.6 g dt that compresses the fluid.
+    // Solving L p_new = div(u~)/dt + [L p_k + div a^p(p_k)] with the latest pressure p_k
+    // (the previous corrector's, or the previous step's in the first corrector) is a defect
+    // correction whose fixed point satisfies div(u~ + dt a^p(p)) = 0 with the operators used.
+    const std::size_t n = at(particles_.size());
+    const Stencil st(neighbours_, w_, f_->type);
+    pLatest_.assign(f_->pressure.begin(), f_->pressure.end());
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::int32_t ty = f_->type[i];
+        const bool unknown = ty >= 0 && ty < numParticleTypes &&
+                             traits(static_cast<ParticleType>(ty)).ppeUnknown && !surface_[i];
+        if (!unknown)
+            pLatest_[i] = 0.0; // Dirichlet (or absent) under the current flags
+    }
+    pressureAccelerationOf(pLatest_, accelLatest_);
+    for (std::size_t i = 0; i < n; ++i)
+        if (!moves(static_cast<Label>(i)))
+            accelLatest_[i] = Vector::Zero(); // prescribed velocities do not feel p
+    defect_.resize(n);
+    ops::divergence(st, coeffs_, accelLatest_, defect_);
+    for (std::size_t i = 0; i < n; ++i)
+        source_[i] += defect_[i];
+    ops::ppeOperator(st, coeffs_, rho_, pLatest_, defect_);
+    for (std::size_t i = 0; i < n; ++i)
+        source_[i] += defect_[i];
+}
+
+void FvpSystem::extrapolateDummyPressure(std::span<const double> p) {
     // METHOD §5.3 option [lit: PolyMPS]: a dummy particle takes the pressure of its nearest
     // wall (or plate) particle plus the hydrostatic difference, p_D = p_W + rho g.(r_D - r_W),
     // and enters the pressure gradient as a wall particle would (not the PPE or div u).
     const std::size_t n = at(particles_.size());
-    gradientPressure_.assign(f_->pressure.begin(), f_->pressure.end());
+    gradientPressure_.assign(p.begin(), p.end());
     gradientTypes_.assign(f_->type.begin(), f_->type.end());
     const auto offsets = neighbours_.offsets();
     const auto idx = neighbours_.indices();
@@ -606,8 +682,7 @@ void FvpSystem::extrapolateDummyPressure() {
             continue; // no wall particle within r_e: stays out of the gradient
         const std::size_t j = at(idx[at(nearest)]);
         // sep = r_j - r_i = r_W - r_D.
-        gradientPressure_[i] =
-            f_->pressure[j] - settings_.density * settings_.gravity.dot(sep[at(nearest)]);
+        gradientPressure_[i] = p[j] - settings_.density * settings_.gravity.dot(sep[at(nearest)]);
         gradientTypes_[i] = wall;
     }
 }

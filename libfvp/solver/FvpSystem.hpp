@@ -116,7 +116,11 @@ private:
     void ppeSource(double dt, long corrector);
     void solvePressure(double dt, double t, long stepIndex, long corrector);
     void solveVelocity(double dt, double t, long stepIndex);
-    void extrapolateDummyPressure();
+    void extrapolateDummyPressure(std::span<const double> p);
+    /// a^p(p) of METHOD §3.1 on the current stencil (with the dummy extrapolation when set).
+    void pressureAccelerationOf(std::span<const double> p, std::vector<Vector>& a);
+    /// Adds the defect L p_k + div a^p(p_k) of the latest pressure p_k to the PPE source.
+    void addProjectionDefect();
     void collide();
     void computeBoundaryForces();
     double courantRate() const;
@@ -146,6 +150,10 @@ private:
     // Work arrays, reused every step.
     std::vector<Vector> xStart_, uStart_, xStar_, uStar_, uTilde_, accel_, visc_;
     std::vector<double> rho_, mu_, w_, a_, c_, n_, source_, diag_, nStart_;
+    std::vector<double> pLatest_, defect_; ///< consistent projection (ppe.projection)
+    std::vector<Vector> accelLatest_, accelSurface_, accelHydro_;
+    std::vector<double> pDynamic_, pHydro_;
+    std::vector<std::uint8_t> nearSurface_; ///< surface particle or one within r_e
     std::vector<std::uint8_t> active_, surface_, unknown_;
     std::vector<Vector> collisionX_;          ///< positions before the collision pass
     std::vector<double> gradientPressure_;    ///< p with the dummy extrapolation

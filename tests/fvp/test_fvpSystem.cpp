@@ -206,6 +206,9 @@ TEST(FvpSettings, DefaultsAreThoseOfMethod) {
     EXPECT_EQ(s.nCorrectors, 3);
     EXPECT_EQ(s.viscosityTreatment, ViscosityTreatment::Implicit);
     EXPECT_FALSE(s.dummyPressure);
+    EXPECT_EQ(s.projection, Projection::Approximate);
+    EXPECT_FALSE(s.hydrostaticSplit);
+    EXPECT_FALSE(s.hasSurfaceGradient);
     EXPECT_TRUE(s.collision);
     EXPECT_EQ(s.collisionDistance, 0.5);
     EXPECT_EQ(s.collisionRestitution, 0.2);
@@ -249,6 +252,21 @@ TEST(FvpSettings, TheTutorialsWrittenOutDefaultsAreTheDefaults) {
     EXPECT_EQ(KernelFactory::instance().create(s.kernel, dl)->cutoff(),
               KernelFactory::instance().create(d.kernel, dl)->cutoff());
     EXPECT_EQ(LinearSolverFactory::instance().create(s.viscousSolver)->tolerance(), 1.0e-10);
+}
+
+TEST(FvpSettings, TheHydrostaticOptionsAreRead) {
+    const FvpSettings s = settingsFrom("{}", "pressureGradient: corrected\n"
+                                             "surfacePressureGradient: pmin\n"
+                                             "hydrostaticSplit: true\n"
+                                             "ppe: { projection: consistent }\n");
+    EXPECT_EQ(s.pressureGradient, GradientForm::Corrected);
+    EXPECT_TRUE(s.hasSurfaceGradient);
+    EXPECT_EQ(s.surfaceGradient, GradientForm::Pmin);
+    EXPECT_TRUE(s.hydrostaticSplit);
+    EXPECT_EQ(s.projection, Projection::Consistent);
+    EXPECT_FALSE(settingsFrom("{}", "surfacePressureGradient: same\n").hasSurfaceGradient);
+    EXPECT_EQ(parseProjection("approximate"), Projection::Approximate);
+    EXPECT_STREQ(toString(Projection::Consistent), "consistent");
 }
 
 TEST(FvpSettings, MotionAndDomainAreRead) {
@@ -321,18 +339,18 @@ std::filesystem::path tempFile(const std::string& name) {
                        ::testing::UnitTest::GetInstance()->random_seed());
 }
 
-/// The initial state file of the tiny scene as particleGen would write it, read back.
-StateReader tinyState() {
+/// The initial state file of `sceneText` as particleGen would write it, read back.
+StateReader sceneState(const char* sceneText, const Vector& lo, const Vector& hi) {
     registerCoreModels();
     registerFvpModels();
     ParameterSchema schema("particleGenDict");
     schema.modelMap("generators", "particleGenerator");
     const ParameterValues p =
-        schema.read(Dictionary::fromString(tinyScene, "particleGenDict.yaml"));
+        schema.read(Dictionary::fromString(sceneText, "particleGenDict.yaml"));
     Scene scene;
     scene.spacing = dl;
-    scene.domain.min = Vector(-0.004, -0.004);
-    scene.domain.max = Vector(0.024, 0.0120);
+    scene.domain.min = lo;
+    scene.domain.max = hi;
     for (const auto& choice : p.models("generators")) {
         const SceneGenerator::Context ctx{scene};
         SceneGenerator::Factory::instance().create(choice, ctx)->generate(scene);
@@ -344,6 +362,11 @@ StateReader tinyState() {
     StateReader r = StateReader::read(file);
     std::filesystem::remove(file);
     return r;
+}
+
+/// The initial state of the tiny scene.
+StateReader tinyState() {
+    return sceneState(tinyScene, Vector(-0.004, -0.004), Vector(0.024, 0.0120));
 }
 
 /// The fluid of the tiny scene as the solver reads it.
@@ -580,6 +603,79 @@ TEST(FvpSystem, UnknownMotionGroupIsAnInputError) {
         EXPECT_NE(m.find("motion 'plat' names no boundary group"), std::string::npos) << m;
         EXPECT_NE(m.find("Did you mean 'plate'?"), std::string::npos) << m;
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// (e) water at rest: the two causes of the hydrostatic noise (docs/validation/hydrostatic.md)
+
+/// Water 12 mm wide and 16 mm deep at rest in a tank (dl = 1 mm).
+const char* const restScene = "generators:\n"
+                              "  water:\n    type: fluidBlock\n"
+                              "    fluidBlock: { min: [0, 0], max: [0.012, 0.016] }\n"
+                              "  tank:\n    type: tank\n"
+                              "    tank: { min: [0, 0], max: [0.012, 0.02] }\n";
+
+struct RestMotion {
+    double bulk = 0.0;   ///< mean u_y of the fluid 3..10 dl above the floor, away from the walls
+    double column = 0.0; ///< mean u_y of the first fluid column at each side wall, same rows
+};
+
+RestMotion runRest(const std::string& schemes, long steps) {
+    registerCoreModels();
+    registerFvpModels();
+    const ThreadCount tc(1);
+    const StateReader initial = sceneState(restScene, Vector(-0.004, -0.004), Vector(0.016, 0.024));
+    FvpSystem s(settingsFrom("{}", schemes), readFluidState(initial), maxDeltaT);
+    s.readState(initial, maxDeltaT);
+    run(s, 0.0, 1, steps);
+    const ParticleSet& p = s.particles();
+    const auto& x = p.get<Vector>(field::position);
+    const auto& u = p.get<Vector>(field::velocity);
+    const auto& type = p.get<std::int32_t>(field::type);
+    RestMotion m;
+    long nb = 0, nc = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        if (type[i] != code(ParticleType::Fluid) || x[i].y() < 3 * dl || x[i].y() > 10 * dl)
+            continue;
+        const double wallDistance = std::min(x[i].x(), 0.012 - x[i].x());
+        if (wallDistance < dl) {
+            m.column += u[i].y();
+            ++nc;
+        } else if (wallDistance > 3 * dl) {
+            m.bulk += u[i].y();
+            ++nb;
+        }
+    }
+    m.bulk /= static_cast<double>(std::max(nb, 1L));
+    m.column /= static_cast<double>(std::max(nc, 1L));
+    return m;
+}
+
+TEST(FvpSystem, ConsistentProjectionStopsTheInflowIntoTheFloor) {
+    // L != div grad (METHOD §3.3-3.4; at a wall the PPE flux is r/R times that of D G): with
+    // L p = div u~ / dt the fluid at rest keeps sinking into the floor at about 0.6 g dt; the
+    // defect-corrected source (ppe.projection: consistent) converges to div u** = 0.
+    const long steps = 40;
+    const RestMotion approx = runRest("{}", steps);
+    const RestMotion consistent = runRest("ppe: { projection: consistent }\n", steps);
+    const double gdt = 9.81 * maxDeltaT;
+    // Measured (40 steps): approximate -0.78 g dt, consistent +0.27 g dt (the surface rows'
+    // start-up, not the floor).
+    EXPECT_LT(approx.bulk, -0.5 * gdt) << "the approximate projection no longer leaks";
+    EXPECT_LT(std::abs(consistent.bulk), 0.5 * std::abs(approx.bulk)) << consistent.bulk;
+}
+
+TEST(FvpSystem, HydrostaticSplitStopsTheWallColumnFromSliding) {
+    // With DUMMY out of grad p (METHOD §3.1) the first column at a side wall misses 2.5 % of
+    // the hydrostatic gradient along the wall and slides down; the split gives the hydrostatic
+    // part rho g.r the corrected gradient, exact on the truncated stencil.
+    const long steps = 40;
+    const RestMotion pmin = runRest("ppe: { projection: consistent }\n", steps);
+    const RestMotion split =
+        runRest("ppe: { projection: consistent }\nhydrostaticSplit: true\n", steps);
+    const double slide = 0.025 * 9.81 * steps * maxDeltaT; // 2.5 % of g over the run
+    EXPECT_LT(pmin.column - pmin.bulk, -0.3 * slide);
+    EXPECT_LT(std::abs(split.column - split.bulk), 0.1 * slide);
 }
 
 } // namespace
