@@ -52,7 +52,7 @@ from fvpDatLib import read_dat  # noqa: E402
 reference = os.environ.get(
     "OPENFVP_VALIDATION", os.path.join(here, "..", "..", "..", "..", "shared", "validation"))
 
-L, H, A, G = 0.26, 0.12, 0.005, 9.81  # m, m, m, m/s^2 (template/system/particleGenDict.yaml)
+L, H, A, G = 0.26, 0.12, 0.0024, 9.81  # m, m, m, m/s^2 (template/system/particleGenDict.yaml)
 TOLERANCE = 0.02
 MIN_PERIODS = 2.0
 
@@ -226,7 +226,7 @@ def pct(T, T0):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--resolutions", default="24", help="h/dl values, e.g. \"24 48\"")
+    ap.add_argument("--resolutions", default="48", help="h/dl values, e.g. \"24 48\"")
     args = ap.parse_args()
     resolutions = [int(r) for r in args.resolutions.split()]
     strict = os.environ.get("STRICT", "0") not in ("", "0")
