@@ -774,5 +774,74 @@ TEST(FvpSystem, PeriodicBoxErrorsSayWhatToChange) {
     }
 }
 
+const char* const restScene = "generators:\n"
+                              "  water:\n    type: fluidBlock\n"
+                              "    fluidBlock: { min: [0, 0], max: [0.012, 0.016] }\n"
+                              "  tank:\n    type: tank\n"
+                              "    tank: { min: [0, 0], max: [0.012, 0.02] }\n";
+
+struct RestMotion {
+    double bulk = 0.0;   ///< mean u_y of the fluid 3..10 dl above the floor, away from the walls
+    double column = 0.0; ///< mean u_y of the first fluid column at each side wall, same rows
+};
+
+RestMotion runRest(const std::string& schemes, long steps) {
+    registerCoreModels();
+    registerFvpModels();
+    const ThreadCount tc(1);
+    const StateReader initial = sceneState(restScene, Vector(-0.004, -0.004), Vector(0.016, 0.024));
+    FvpSystem s(settingsFrom("{}", schemes), readFluidState(initial), maxDeltaT);
+    s.readState(initial, maxDeltaT);
+    run(s, 0.0, 1, steps);
+    const ParticleSet& p = s.particles();
+    const auto& x = p.get<Vector>(field::position);
+    const auto& u = p.get<Vector>(field::velocity);
+    const auto& type = p.get<std::int32_t>(field::type);
+    RestMotion m;
+    long nb = 0, nc = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        if (type[i] != code(ParticleType::Fluid) || x[i].y() < 3 * dl || x[i].y() > 10 * dl)
+            continue;
+        const double wallDistance = std::min(x[i].x(), 0.012 - x[i].x());
+        if (wallDistance < dl) {
+            m.column += u[i].y();
+            ++nc;
+        } else if (wallDistance > 3 * dl) {
+            m.bulk += u[i].y();
+            ++nb;
+        }
+    }
+    m.bulk /= static_cast<double>(std::max(nb, 1L));
+    m.column /= static_cast<double>(std::max(nc, 1L));
+    return m;
+}
+
+TEST(FvpSystem, ConsistentProjectionStopsTheInflowIntoTheFloor) {
+    // L != div grad (METHOD §3.3-3.4; at a wall the PPE flux is r/R times that of D G): with
+    // L p = div u~ / dt the fluid at rest keeps sinking into the floor at about 0.6 g dt; the
+    // defect-corrected source (ppe.projection: consistent) converges to div u** = 0.
+    const long steps = 40;
+    const RestMotion approx = runRest("{}", steps);
+    const RestMotion consistent = runRest("ppe: { projection: consistent }\n", steps);
+    const double gdt = 9.81 * maxDeltaT;
+    // Measured (40 steps): approximate -0.78 g dt, consistent +0.27 g dt (the surface rows'
+    // start-up, not the floor).
+    EXPECT_LT(approx.bulk, -0.5 * gdt) << "the approximate projection no longer leaks";
+    EXPECT_LT(std::abs(consistent.bulk), 0.5 * std::abs(approx.bulk)) << consistent.bulk;
+}
+
+TEST(FvpSystem, HydrostaticSplitStopsTheWallColumnFromSliding) {
+    // With DUMMY out of grad p (METHOD §3.1) the first column at a side wall misses 2.5 % of
+    // the hydrostatic gradient along the wall and slides down; the split gives the hydrostatic
+    // part rho g.r the corrected gradient, exact on the truncated stencil.
+    const long steps = 40;
+    const RestMotion pmin = runRest("ppe: { projection: consistent }\n", steps);
+    const RestMotion split =
+        runRest("ppe: { projection: consistent }\nhydrostaticSplit: true\n", steps);
+    const double slide = 0.025 * 9.81 * steps * maxDeltaT; // 2.5 % of g over the run
+    EXPECT_LT(pmin.column - pmin.bulk, -0.3 * slide);
+    EXPECT_LT(std::abs(split.column - split.bulk), 0.1 * slide);
+}
+
 } // namespace
 } // namespace fvp
