@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Check the single-cylinder runs of Allrun (METHOD §13.3 item 4, issue 5 verification).
 
-rho < 1000 (floats): the draft (still level away from the body minus the body's lowest point),
-  averaged over the last third of the run, against Archimedes for the body's mass (the mass of
-  its particles, N rho_s dl^2) and the disc of diameter D: within one dl.
+rho < 1000 (floats): the draft (still level away from the body minus the body's lowest point
+  y_c - D/2), averaged over the last third of the run, against Archimedes for the body as its
+  particles represent it (mass N rho_s dl^2, volume N dl^2; half submerged for 500 kg/m^3):
+  within one dl.
 rho = 1000 (neutral): the centre's largest displacement from its start stays below one dl.
 rho > 1000 (sinks): the body comes to rest on the floor (|u| < 1 % of the free-fall speed over
   one diameter in the last tenth of the run) and its lowest point stays above the floor line
@@ -33,14 +34,20 @@ def latest(case, fo, name):
 
 
 def archimedes_draft(rho):
-    area = N * rho * DL * DL / RHO_W  # submerged area of the floating body, m^2
-    R = D / 2
+    """Draft below the still level of the body's lowest point y_c - D/2 at equilibrium.
+
+    The body is its N particles: mass N rho_s dl^2 and volume N dl^2, a disc of the equivalent
+    diameter D_eq = sqrt(4 N / pi) dl centred on the nominal disc's centre. Archimedes: the
+    submerged part of that disc has the area (rho_s / rho_w) N dl^2 (rho_s = rho_w / 2: half
+    submerged, the centre on the still level, whatever the shape)."""
+    area = N * DL * DL * rho / RHO_W
+    R = 0.5 * math.sqrt(4 * N / math.pi) * DL
     seg = lambda h: R * R * math.acos((R - h) / R) - (R - h) * math.sqrt(max(2 * R * h - h * h, 0))
-    lo, hi = 0.0, D
+    lo, hi = 0.0, 2 * R
     for _ in range(100):
         mid = 0.5 * (lo + hi)
         lo, hi = (mid, hi) if seg(mid) < area else (lo, mid)
-    return 0.5 * (lo + hi)
+    return 0.5 * (lo + hi) + (D / 2 - R)
 
 
 def main():
