@@ -10,3 +10,7 @@ set_tests_properties(verification.fvpDamBreakMartinMoyceCoarse PROPERTIES LABELS
 add_test(NAME verification.fvpPoiseuilleStartupCoarse COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fvpPoiseuilleCoarse.sh)
 set_tests_properties(verification.fvpPoiseuilleStartupCoarse PROPERTIES LABELS verification TIMEOUT 600
     ENVIRONMENT "OMP_NUM_THREADS=1;PATH=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}:$ENV{PATH}")
+
+add_test(NAME verification.coupledCylinderSinksAndRests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coupledCylinderSinks.sh)
+set_tests_properties(verification.coupledCylinderSinksAndRests PROPERTIES LABELS verification TIMEOUT 900
+    ENVIRONMENT "OMP_NUM_THREADS=1;PATH=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}:$ENV{PATH}")
