@@ -16,9 +16,7 @@ namespace fvp::coupling {
 
 CoupledSolver::CoupledSolver(const ModelChoice&, RunContext& context)
     : SolverModule(context), coupling_(CouplingSettings::read(context.runCase)),
-      fvp_(FvpSettings::read(context.runCase)),
-      demProperties_(dem::DemSystem::schema().read(context.runCase.dictionary(
-          "constant/demProperties.yaml", "the bodies' material, contact law and walls"))) {}
+      fvp_(FvpSettings::read(context.runCase)) {}
 
 CoupledSolver::~CoupledSolver() = default;
 
@@ -39,6 +37,9 @@ void CoupledSolver::readState(const StateReader& state) {
         fluidOnly_->readState(state, time.deltaTSetting());
         return;
     }
+    // Only a scene with bodies needs the DEM's dictionary.
+    demProperties_ = dem::DemSystem::schema().read(context().runCase.dictionary(
+        "constant/demProperties.yaml", "the bodies' material, contact law and walls"));
     coupled_ = std::make_unique<CoupledSystem>(coupling_, fvp_, std::move(fluid), demProperties_,
                                                dem::readBodies(state), time.maxDeltaT(),
                                                &context().timers);

@@ -7,7 +7,8 @@
 // (the fluid, FvpSettings.hpp), constant/demProperties.yaml (bodies' material, contact law,
 // walls, DemSystem.hpp) and constant/couplingProperties.yaml (optional, CouplingSettings.hpp).
 //
-// A scene without bodies runs the fluid alone: no PMS or DEM code, and the log says so.
+// A scene without bodies runs the fluid alone: no PMS or DEM code (constant/demProperties.yaml
+// is not read), bitwise the same as fvpFlow, and the log says so.
 //
 // Initial state: the fluid's particle set (InitialParticles.hpp) with SOLID particles carrying
 // their body's bodyId, and the DEM body set "bodies@..." (particleGen: a body generator such as
