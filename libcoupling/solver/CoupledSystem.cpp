@@ -2,6 +2,7 @@
 
 #include "libcore/error/Error.hpp"
 #include "libcore/io/StateFile.hpp"
+#include "libcore/motion/PrescribedMotion.hpp"
 #include "libcore/util/Timers.hpp"
 #include "libdem/bodies/Bodies.hpp"
 #include "libfvp/particles/ParticleType.hpp"
@@ -71,6 +72,7 @@ CoupledSystem::CoupledSystem(CouplingSettings coupling, FvpSettings fvp, FluidSt
     dem_->setGravityInLoop(false);
     BodyForceFields::add(dem_->bodies());
     bindBodies();
+    checkMotions();
     if (firstStart)
         storeOffsets();
     setInertias();
@@ -146,6 +148,33 @@ void CoupledSystem::bindBodies() {
                             fluid_->constants().spacing));
     }
     fluid_->setDensities(rho);
+}
+
+void CoupledSystem::checkMotions() const {
+    // The plate moves in two descriptions: its particles (fvpProperties motion) and its DEM wall
+    // segment (demProperties walls). A DEM wall named like a boundary group must move with it.
+    const auto& groups = fluid_->groups();
+    for (const dem::Wall& w : dem_->walls()) {
+        const auto it = std::find(groups.begin(), groups.end(), w.name);
+        if (it == groups.end())
+            continue;
+        const PrescribedMotion* m = fluid_->motionOf(static_cast<std::size_t>(it - groups.begin()));
+        for (const double t : {-1.0, 0.0, 1e-3, 0.05, 0.1, 0.5, 1.0, 5.0}) {
+            const Vector fvp = m ? m->displacement(t) : Vector::Zero();
+            const Vector dem = w.motion->displacement(t);
+            const bool present = m ? m->present(t) : true;
+            if ((fvp - dem).norm() > 1e-9 * (1.0 + dem.norm()) || present != w.motion->present(t))
+                throw InputError(
+                    fmt::format("the DEM wall '{}' and the fluid's boundary group '{}' move "
+                                "differently (at t = {:g} s: displacement ({:g}, {:g}) m in "
+                                "demProperties, ({:g}, {:g}) m in fvpProperties)",
+                                w.name, w.name, t, dem.x(), dem.y(), fvp.x(), fvp.y()),
+                    InputLocation{"constant/demProperties.yaml", "walls." + w.name, -1, -1},
+                    fmt::format("give walls.{0} the motion of fvpProperties' motion.{0} (or "
+                                "rename one of them if they are different objects)",
+                                w.name));
+        }
+    }
 }
 
 void CoupledSystem::storeOffsets() {

@@ -25,7 +25,8 @@
 //
 // The body mass used by the DEM must be the particles' mass N rho_s V (METHOD §10.5, "which m"):
 // constant/demProperties.yaml needs bodies.massModel: particles with particleSpacing = dl; the
-// inertia is set from couplingProperties' pms.inertia.
+// inertia is set from couplingProperties' pms.inertia. A DEM wall named like a boundary group
+// of the fluid (the plate) must have the same motion; otherwise an InputError says so.
 #pragma once
 
 #include "libcoupling/solver/CouplingSettings.hpp"
@@ -78,6 +79,7 @@ public:
 
 private:
     void bindBodies();
+    void checkMotions() const;
     void storeOffsets();
     void setInertias();
     void project(double dt);

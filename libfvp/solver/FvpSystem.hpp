@@ -124,6 +124,8 @@ public:
     const FvpSettings& settings() const { return settings_; }
     const FluidConstants& constants() const { return constants_; }
     const std::vector<std::string>& groups() const { return groups_; }
+    /// The prescribed motion of boundary group g (null: fixed).
+    const PrescribedMotion* motionOf(std::size_t g) const { return motion_[g].get(); }
     std::span<const BoundaryForce> boundaryForces() const { return forces_; }
     const FvpStepReport& lastStep() const { return report_; }
     const Kernel& kernel() const { return *kernel_; }

@@ -264,6 +264,45 @@ TEST(CoupledSystem, ADemMassThatIsNotTheParticlesMassIsRefused) {
     }
 }
 
+TEST(CoupledSystem, APlateThatMovesDifferentlyInTheDemIsRefused) {
+    const Scene scene = makeScene(R"(generators:
+  water: { type: fluidBlock, fluidBlock: { min: [0, 0], max: [0.04, 0.05] } }
+  tank: { type: tank, tank: { min: [0, 0], max: [0.06, 0.07], walls: [floor, left, right] } }
+  plate: { type: plate, plate: { x: 0.04, bottom: 0, top: 0.06, side: right } }
+  cylinder: { type: disc, disc: { centre: [0.02, 0.025], diameter: 0.02 } }
+  solid: { type: bodyParticles }
+)");
+    const StateReader state = roundTrip(
+        [&](StateWriter& w) {
+            writeInitialParticles(scene, w);
+            dem::writeInitialBodies(scene.bodies, w);
+        },
+        "plate");
+    auto attempt = [&](const std::string& demPlate) {
+        Inputs in = inputs(2700.0);
+        in.fvp = FvpSettings::fromValues(
+            FvpSettings::propertiesSchema().read(Dictionary::fromString(
+                "motion:\n  plate: { type: translate, translate: { velocity: [0, 2] } }\n",
+                "constant/fvpProperties.yaml")),
+            FvpSettings::schemesSchema().read(Dictionary::fromString("{}", "fvpSchemes.yaml")),
+            FvpSettings::solutionSchema().read(Dictionary::fromString("{}", "fvpSolution.yaml")));
+        in.dem = dem::DemSystem::schema().read(Dictionary::fromString(
+            demYaml(2700.0) + "  plate: " + demPlate + "\n", "constant/demProperties.yaml"));
+        CoupledSystem s(in.coupling, in.fvp, readFluidState(state), in.dem, dem::readBodies(state),
+                        maxDeltaT);
+    };
+    EXPECT_NO_THROW(attempt("{ type: translate, start: [0.04, 0], end: [0.04, 0.06], translate: "
+                            "{ velocity: [0, 2] } }"));
+    try {
+        attempt("{ type: fixed, start: [0.04, 0], end: [0.04, 0.06] }");
+        ADD_FAILURE() << "no error for a DEM plate that does not move";
+    } catch (const InputError& e) {
+        const std::string m = e.paragraph();
+        EXPECT_NE(m.find("move differently"), std::string::npos) << m;
+        EXPECT_NE(m.find("walls.plate"), std::string::npos) << m;
+    }
+}
+
 TEST(CoupledSystem, ABodyWithoutParticlesIsRefused) {
     Scene scene = makeScene(sceneYaml(1000.0, 0.025));
     BodySpec extra = scene.bodies[0];
