@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,5 +46,13 @@ private:
     std::vector<double> seconds_;
     std::vector<long> calls_;
 };
+
+/// A scope on `timers` under `name`, or none when there are no timers (libraries that may run
+/// without the driver): `auto scope = timedScope(timers_, "assembly");`
+inline std::optional<Timers::Scope> timedScope(Timers* timers, const char* name) {
+    if (!timers)
+        return std::nullopt;
+    return std::optional<Timers::Scope>(std::in_place, *timers, timers->slot(name));
+}
 
 } // namespace fvp

@@ -83,12 +83,7 @@ std::string CoupledSolver::stepSummary() const {
 }
 
 void CoupledSolver::printSetup(std::ostream& os) const {
-    os << "\nfvpDemFlow: constant/fvpProperties.yaml (effective values):\n";
-    fvp_.properties.print(os);
-    os << "\nsystem/fvpSchemes.yaml (effective values):\n";
-    fvp_.schemes.print(os);
-    os << "\nsystem/fvpSolution.yaml (effective values):\n";
-    fvp_.solution.print(os);
+    printFluidDictionaries(os, fvp_, "fvpDemFlow");
     if (!coupled_) {
         os << "\nSetup (modules: fluid; the scene has no bodies, so no PMS and no DEM):\n";
         fluid().printSetup(os);

@@ -25,13 +25,9 @@ inline std::size_t at(Label i) {
 
 constexpr std::int32_t solidCode = static_cast<std::int32_t>(ParticleType::Solid);
 
-std::optional<Timers::Scope> timed(Timers* timers, const char* name) {
-    if (!timers)
-        return std::nullopt;
-    return std::optional<Timers::Scope>(std::in_place, *timers, timers->slot(name));
-}
+} // namespace
 
-struct BodyForceFields {
+struct CoupledSystem::BodyForceFields {
     std::vector<Vector>& pressure;
     std::vector<Vector>& viscous;
     std::vector<Vector>& contact;
@@ -40,25 +36,22 @@ struct BodyForceFields {
     std::vector<double>& contactTorque;
 
     static BodyForceFields add(ParticleSet& bodies) {
+        namespace bf = dem::bodyField;
         const FieldFlags outputOnly{false, true};
         return BodyForceFields{
-            bodies.add<Vector>(couplingField::pressureForce, "N/m", outputOnly,
+            bodies.add<Vector>(bf::fluidPressureForce, "N/m", outputOnly,
                                "fluid pressure force of the last step", Vector::Zero()),
-            bodies.add<Vector>(couplingField::viscousForce, "N/m", outputOnly,
+            bodies.add<Vector>(bf::fluidViscousForce, "N/m", outputOnly,
                                "fluid viscous force of the last step", Vector::Zero()),
-            bodies.add<Vector>(couplingField::contactForce, "N/m", outputOnly,
+            bodies.add<Vector>(bf::contactForceMean, "N/m", outputOnly,
                                "DEM contact impulse of the last step / dt", Vector::Zero()),
-            bodies.add<Vector>(couplingField::gravityForce, "N/m", outputOnly, "weight M g",
-                               Vector::Zero()),
-            bodies.add<double>(couplingField::fluidTorque, "N", outputOnly,
-                               "fluid torque of the last step"),
-            bodies.add<double>(couplingField::contactTorque, "N", outputOnly,
+            bodies.add<Vector>(bf::gravityForce, "N/m", outputOnly, "weight M g", Vector::Zero()),
+            bodies.add<double>(bf::fluidTorque, "N", outputOnly, "fluid torque of the last step"),
+            bodies.add<double>(bf::contactTorqueMean, "N", outputOnly,
                                "DEM contact angular impulse of the last step / dt"),
         };
     }
 };
-
-} // namespace
 
 CoupledSystem::CoupledSystem(CouplingSettings coupling, FvpSettings fvp, FluidState fluid,
                              const ParameterValues& demProperties, ParticleSet bodies,
@@ -70,7 +63,7 @@ CoupledSystem::CoupledSystem(CouplingSettings coupling, FvpSettings fvp, FluidSt
     fluid_ = std::make_unique<FvpSystem>(std::move(fvp), std::move(fluid), maxDeltaT, timers);
     dem_ = std::make_unique<dem::DemSystem>(demProperties, std::move(bodies), timers);
     dem_->setGravityInLoop(false);
-    BodyForceFields::add(dem_->bodies());
+    forces_ = std::make_unique<BodyForceFields>(BodyForceFields::add(dem_->bodies()));
     bindBodies();
     checkMotions();
     if (firstStart)
@@ -227,12 +220,12 @@ double CoupledSystem::maxDeltaT(double t) const {
 void CoupledSystem::advance(double t, double dt, long stepIndex) {
     fluid_->advanceFluid(t, dt, stepIndex);
     {
-        auto scope = timed(timers_, "PMS");
+        auto scope = timedScope(timers_, "PMS");
         project(dt);
     }
     moveBodies(t, dt, stepIndex);
     {
-        auto scope = timed(timers_, "PMS");
+        auto scope = timedScope(timers_, "PMS");
         placeSolids(dt);
     }
     fluid_->finishStep(t, dt, stepIndex);
@@ -245,7 +238,7 @@ void CoupledSystem::project(double dt) {
     const auto start = fluid_->startVelocities();
     const auto ap = fluid_->pressureAcceleration();
     dem::BodyFields& bf = dem_->fields();
-    BodyForceFields forces = BodyForceFields::add(dem_->bodies());
+    BodyForceFields& forces = *forces_;
     const Vector g = fluid_->settings().gravity;
     for (Label b = 0; b < bodyCount(); ++b) {
         const std::size_t bi = at(b);
@@ -292,7 +285,7 @@ void CoupledSystem::moveBodies(double t, double dt, long stepIndex) {
         }
         dem_->observe(t + dt); // arrival monitors see the bodies once per fluid step
     }
-    BodyForceFields forces = BodyForceFields::add(dem_->bodies());
+    BodyForceFields& forces = *forces_;
     for (Label b = 0; b < bodyCount(); ++b) {
         const std::size_t bi = at(b);
         forces.contact[bi] = bf.mass[bi] * (bf.velocity[bi] - velocityProjected_[bi]) / dt;

@@ -41,12 +41,7 @@ namespace fvp::coupling {
 /// Field names of the coupling.
 namespace couplingField {
 inline constexpr const char* bodyOffset = "bodyOffset"; ///< q_i^0 of a solid particle, m
-inline constexpr const char* pressureForce = "fluidPressureForce";
-inline constexpr const char* viscousForce = "fluidViscousForce";
-inline constexpr const char* contactForce = "contactForceMean";
-inline constexpr const char* gravityForce = "gravityForce";
-inline constexpr const char* fluidTorque = "fluidTorque";
-inline constexpr const char* contactTorque = "contactTorqueMean";
+// The force split lives on the body set: dem::bodyField::fluidPressureForce ... (Bodies.hpp).
 } // namespace couplingField
 
 class CoupledSystem {
@@ -86,9 +81,12 @@ private:
     void moveBodies(double t, double dt, long stepIndex);
     void placeSolids(double dt);
 
+    struct BodyForceFields; // the force split, resolved once on the body set
+
     CouplingSettings settings_;
     std::unique_ptr<FvpSystem> fluid_;
     std::unique_ptr<dem::DemSystem> dem_;
+    std::unique_ptr<BodyForceFields> forces_;
     Timers* timers_;
     std::vector<Label> memberOffsets_; ///< CSR over bodies
     std::vector<Label> members_;       ///< particle indices, by body

@@ -56,6 +56,13 @@ inline constexpr const char* mass = "mass";
 inline constexpr const char* inertia = "inertia";
 inline constexpr const char* force = "force";
 inline constexpr const char* torque = "torque";
+// Written by the coupled solver (libcoupling CoupledSystem.hpp): the split of the step's forces.
+inline constexpr const char* fluidPressureForce = "fluidPressureForce";
+inline constexpr const char* fluidViscousForce = "fluidViscousForce";
+inline constexpr const char* contactForceMean = "contactForceMean";
+inline constexpr const char* gravityForce = "gravityForce";
+inline constexpr const char* fluidTorque = "fluidTorque";
+inline constexpr const char* contactTorqueMean = "contactTorqueMean";
 } // namespace bodyField
 
 /// Prefix of the body set in the state file (0/state.fvp and every written time).

@@ -8,9 +8,9 @@ namespace fvp::dem {
 
 namespace {
 // The body fields of the coupled solver (libcoupling CoupledSystem.hpp), in column order.
-constexpr const char* splitFields[] = {"fluidPressureForce", "fluidViscousForce",
-                                       "contactForceMean",   "gravityForce",
-                                       "fluidTorque",        "contactTorqueMean"};
+constexpr const char* splitFields[] = {bodyField::fluidPressureForce, bodyField::fluidViscousForce,
+                                       bodyField::contactForceMean,   bodyField::gravityForce,
+                                       bodyField::fluidTorque,        bodyField::contactTorqueMean};
 } // namespace
 
 ParameterSchema BodyForces::schema() {

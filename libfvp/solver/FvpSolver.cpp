@@ -52,17 +52,21 @@ std::string formatStepReport(const FvpStepReport& r) {
                        r.wallGuards ? fmt::format(", wall guard {}", r.wallGuards) : "");
 }
 
+void printFluidDictionaries(std::ostream& os, const FvpSettings& settings, const char* solver) {
+    os << "\n" << solver << ": constant/fvpProperties.yaml (effective values):\n";
+    settings.properties.print(os);
+    os << "\nsystem/fvpSchemes.yaml (effective values):\n";
+    settings.schemes.print(os);
+    os << "\nsystem/fvpSolution.yaml (effective values):\n";
+    settings.solution.print(os);
+}
+
 std::string FvpSolver::stepSummary() const {
     return formatStepReport(system().lastStep());
 }
 
 void FvpSolver::printSetup(std::ostream& os) const {
-    os << "\nfvpFlow: constant/fvpProperties.yaml (effective values):\n";
-    settings_.properties.print(os);
-    os << "\nsystem/fvpSchemes.yaml (effective values):\n";
-    settings_.schemes.print(os);
-    os << "\nsystem/fvpSolution.yaml (effective values):\n";
-    settings_.solution.print(os);
+    printFluidDictionaries(os, settings_, "fvpFlow");
     os << "\nFVP setup (modules: fluid; no bodies, no DEM):\n";
     system().printSetup(os);
     os << "\n";

@@ -24,6 +24,7 @@
 #include "libfvp/solver/FvpProvider.hpp"
 #include "libfvp/solver/FvpSystem.hpp"
 
+#include <iosfwd>
 #include <memory>
 
 namespace fvp {
@@ -59,6 +60,10 @@ private:
     std::unique_ptr<FvpSystem> system_;
     ParticleSet empty_;
 };
+
+/// The effective values of the fluid's three dictionaries, for a solver's start-up print
+/// (shared with the coupled solver).
+void printFluidDictionaries(std::ostream& os, const FvpSettings& settings, const char* solver);
 
 /// One-line summary of a step report (shared with the coupled solver).
 std::string formatStepReport(const FvpStepReport& r);

@@ -25,12 +25,6 @@ inline std::size_t at(Label i) {
 
 constexpr const char* prefix = "particles";
 
-std::optional<Timers::Scope> timed(Timers* timers, const char* name) {
-    if (!timers)
-        return std::nullopt;
-    return std::optional<Timers::Scope>(std::in_place, *timers, timers->slot(name));
-}
-
 std::vector<std::string> splitLines(const std::string& s) {
     std::vector<std::string> out;
     std::size_t start = 0;
@@ -323,7 +317,7 @@ void FvpSystem::moveBoundaries(double t, double dt) {
 }
 
 void FvpSystem::buildNeighbours(std::span<const Vector> x) {
-    auto scope = timed(timers_, "neighbours");
+    auto scope = timedScope(timers_, "neighbours");
     const std::size_t n = x.size();
     active_.resize(n);
     for (std::size_t i = 0; i < n; ++i)
@@ -560,7 +554,7 @@ void FvpSystem::solvePressure(double dt, double t, long stepIndex, long correcto
     const std::size_t n = at(particles_.size());
     const Stencil st(neighbours_, w_, pressureTypes_);
     {
-        auto scope = timed(timers_, "assembly");
+        auto scope = timedScope(timers_, "assembly");
         a_.resize(w_.size());
         ops::ppeCoefficients(st, coeffs_, rho_, a_);
         unknown_.resize(n);
@@ -586,7 +580,7 @@ void FvpSystem::solvePressure(double dt, double t, long stepIndex, long correcto
     report_.unknowns = pressureMap_.size();
     LinearSolveReport r;
     {
-        auto scope = timed(timers_, "pressure solve");
+        auto scope = timedScope(timers_, "pressure solve");
         pressureSolver_->setMatrix(A_);
         r = pressureSolver_->solve(b_, x_);
     }
@@ -610,7 +604,7 @@ void FvpSystem::solveVelocity(double dt, double t, long stepIndex) {
     const Stencil st(neighbours_, w_, f_->type);
     accel_.resize(n);
     {
-        auto scope = timed(timers_, "assembly");
+        auto scope = timedScope(timers_, "assembly");
         pressureAccelerationOf(f_->pressure, accel_);
     }
     const bool viscous = settings_.viscosity > 0.0;
@@ -626,7 +620,7 @@ void FvpSystem::solveVelocity(double dt, double t, long stepIndex) {
         return;
     }
     {
-        auto scope = timed(timers_, "assembly");
+        auto scope = timedScope(timers_, "assembly");
         c_.resize(w_.size());
         ops::viscousCoefficients(st, coeffs_, settings_.wallSlip, mu_, c_);
         unknown_.resize(n);
@@ -649,7 +643,7 @@ void FvpSystem::solveVelocity(double dt, double t, long stepIndex) {
     sol_.resize(m);
     for (int d = 0; d < dim; ++d) {
         {
-            auto scope = timed(timers_, "assembly");
+            auto scope = timedScope(timers_, "assembly");
             for (int k = 0; k < m; ++k) {
                 const std::size_t i = at(velocityMap_.particle(k));
                 double r =
@@ -666,7 +660,7 @@ void FvpSystem::solveVelocity(double dt, double t, long stepIndex) {
         }
         LinearSolveReport r;
         {
-            auto scope = timed(timers_, "viscous solve");
+            auto scope = timedScope(timers_, "viscous solve");
             r = viscousSolver_->solve(rhs_, sol_);
         }
         report_.viscousIterations += r.iterations;
@@ -1011,7 +1005,7 @@ void FvpSystem::advanceFluid(double t, double dt, long stepIndex) {
                                                      : f_->position[i];
         buildNeighbours(xStar_);
         {
-            auto scope = timed(timers_, "assembly");
+            auto scope = timedScope(timers_, "assembly");
             detectSurface();
             setPressureTypes();
             provisionalVelocity(dt, uStar_);
@@ -1029,7 +1023,7 @@ void FvpSystem::advanceFluid(double t, double dt, long stepIndex) {
         }
     }
     {
-        auto scope = timed(timers_, "forces");
+        auto scope = timedScope(timers_, "forces");
         computeBoundaryForces();
     }
 }
