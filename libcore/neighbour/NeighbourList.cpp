@@ -125,6 +125,28 @@ struct PeriodicMetric {
     }
 };
 
+/// The minimum-image metric of `box`; its periods must exceed 2 radius (else the image of a
+/// neighbour is not unique).
+PeriodicMetric periodicMetricOf(const PeriodicBox& box, double radius) {
+    PeriodicMetric metric;
+    for (int k = 0; k < dim; ++k) {
+        const auto ku = static_cast<std::size_t>(k);
+        if (!box.periodic(k))
+            continue;
+        FVP_CHECK(box.length(k) > 2.0 * radius,
+                  Error(fmt::format("neighbour list: the period {:.9g} m along axis {} is not "
+                                    "longer than twice the radius {:.9g} m, so the minimum image "
+                                    "of a neighbour is not unique",
+                                    box.length(k), k, radius),
+                        "NeighbourList::build",
+                        "make the periodic box longer than 2 r_e on every periodic axis"));
+        metric.periodic[ku] = true;
+        metric.period[ku] = box.length(k);
+        metric.half[ku] = 0.5 * box.length(k);
+    }
+    return metric;
+}
+
 /// Squared distance |x_j - x_i|^2 with the components summed in axis order.
 template <class Metric>
 inline double squaredDistance(const Metric& metric, const Vector& xi, const Vector& xj) {
@@ -167,6 +189,22 @@ inline std::size_t threadIndex() {
 
 } // namespace
 
+void NeighbourList::reservePairs(std::size_t total) {
+    // Grow the pair storage with slack, never shrink it (no allocation in steady state).
+    const auto ensure = [total](auto& vec) {
+        if (vec.size() < total) {
+            if (vec.capacity() < total)
+                vec.reserve(total + total / 8);
+            vec.resize(total);
+        }
+    };
+    ensure(indices_);
+    if (hasDistances_)
+        ensure(distances_);
+    if (hasSeparations_)
+        ensure(separations_);
+}
+
 void NeighbourList::build(const CellList& cells, std::span<const Vector> positions, double radius,
                           std::span<const std::uint8_t> active) {
     build(cells, positions, radius, active, Options{});
@@ -200,22 +238,7 @@ void NeighbourList::build(const CellList& cells, std::span<const Vector> positio
                             "NeighbourList::build",
                             "pass an empty mask (all active) or one byte per particle"));
     const PeriodicBox& box = cells.periodicBox();
-    PeriodicMetric periodicMetric;
-    for (int k = 0; k < dim; ++k) {
-        const auto ku = static_cast<std::size_t>(k);
-        if (!box.periodic(k))
-            continue;
-        FVP_CHECK(box.length(k) > 2.0 * radius,
-                  Error(fmt::format("neighbour list: the period {:.9g} m along axis {} is not "
-                                    "longer than twice the radius {:.9g} m, so the minimum image "
-                                    "of a neighbour is not unique",
-                                    box.length(k), k, radius),
-                        "NeighbourList::build",
-                        "make the periodic box longer than 2 r_e on every periodic axis"));
-        periodicMetric.periodic[ku] = true;
-        periodicMetric.period[ku] = box.length(k);
-        periodicMetric.half[ku] = 0.5 * box.length(k);
-    }
+    const PeriodicMetric periodicMetric = periodicMetricOf(box, radius);
 
     radius_ = radius;
     hasDistances_ = options.storeDistances;
@@ -295,19 +318,7 @@ void NeighbourList::build(const CellList& cells, std::span<const Vector> positio
         maxNeighbours_ = maxCount;
         const auto total = static_cast<std::size_t>(offsets_[n]);
 
-        // Grow the pair storage with slack, never shrink it (no allocation in steady state).
-        const auto ensure = [total](auto& vec) {
-            if (vec.size() < total) {
-                if (vec.capacity() < total)
-                    vec.reserve(total + total / 8);
-                vec.resize(total);
-            }
-        };
-        ensure(indices_);
-        if (hasDistances_)
-            ensure(distances_);
-        if (hasSeparations_)
-            ensure(separations_);
+        reservePairs(total);
 
         // Per-thread scratch for the cell-order positions m of one particle's neighbours.
         const auto stride = static_cast<std::size_t>(maxCount);
@@ -379,6 +390,94 @@ void NeighbourList::build(const CellList& cells, std::span<const Vector> positio
                             "NeighbourList::build",
                             "the distance test must round identically in both passes: do not "
                             "compile libcore with -ffast-math or -ffp-contract=fast"));
+}
+
+void NeighbourList::filter(const NeighbourList& candidates, const PeriodicBox& box,
+                           std::span<const Vector> positions, double radius,
+                           std::span<const std::uint8_t> active, const Options& options) {
+    const std::size_t n = positions.size();
+    FVP_CHECK(static_cast<Label>(n) == candidates.size(),
+              InternalError(fmt::format("neighbour list: {} positions for a candidate list of {} "
+                                        "particles",
+                                        n, candidates.size()),
+                            "NeighbourList::filter", "rebuild the candidates for these particles"));
+    FVP_CHECK(std::isfinite(radius) && radius > 0.0 && radius <= candidates.radius(),
+              InternalError(fmt::format("neighbour list: the radius {} m is not a positive length "
+                                        "within the candidates' radius {} m",
+                                        radius, candidates.radius()),
+                            "NeighbourList::filter",
+                            "build the candidates with radius + skin, skin >= 0"));
+    FVP_CHECK(active.empty() || active.size() == n,
+              InternalError(fmt::format("neighbour list: the activity mask has {} entries for {} "
+                                        "particles",
+                                        active.size(), n),
+                            "NeighbourList::filter",
+                            "pass an empty mask (all active) or one byte per particle"));
+    const PeriodicMetric periodicMetric = periodicMetricOf(box, radius);
+    radius_ = radius;
+    hasDistances_ = options.storeDistances;
+    hasSeparations_ = options.storeSeparations;
+    const double maxR2 = largestSquaredDistanceBelow(radius);
+    const std::uint8_t* const as = active.empty() ? nullptr : active.data();
+    const auto nl = static_cast<Label>(n);
+    const bool fvpParallel = useThreads(nl);
+    offsets_.resize(n + 1);
+    offsets_[0] = 0;
+
+    // The predicate, the distance and the separation are those of build(), evaluated on the
+    // same values, and the candidates are ascending: the result is build()'s, bitwise.
+    const auto countAndFill = [&](const auto& metric) {
+        FVP_OMP_PARALLEL_FOR
+        for (Label i = 0; i < nl; ++i) {
+            const auto iu = static_cast<std::size_t>(i);
+            Label count = 0;
+            if (!as || as[iu]) {
+                const Vector xi = positions[iu];
+                for (const Label j : candidates.neighbours(i))
+                    count += static_cast<Label>(
+                        (squaredDistance(metric, xi, positions[static_cast<std::size_t>(j)]) <=
+                         maxR2) &
+                        (!as || as[static_cast<std::size_t>(j)] != 0));
+            }
+            offsets_[iu + 1] = count;
+        }
+        Label maxCount = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            maxCount = std::max(maxCount, offsets_[i + 1]);
+            offsets_[i + 1] += offsets_[i];
+        }
+        maxNeighbours_ = maxCount;
+        reservePairs(static_cast<std::size_t>(offsets_[n]));
+
+        Label* const indices = indices_.data();
+        double* const distances = hasDistances_ ? distances_.data() : nullptr;
+        Vector* const separations = hasSeparations_ ? separations_.data() : nullptr;
+        FVP_OMP_PARALLEL_FOR
+        for (Label i = 0; i < nl; ++i) {
+            const auto iu = static_cast<std::size_t>(i);
+            auto p = static_cast<std::size_t>(offsets_[iu]);
+            if (offsets_[iu + 1] == offsets_[iu])
+                continue;
+            const Vector xi = positions[iu];
+            for (const Label j : candidates.neighbours(i)) {
+                const Vector& xj = positions[static_cast<std::size_t>(j)];
+                const double r2 = squaredDistance(metric, xi, xj);
+                if (!(r2 <= maxR2) || (as && as[static_cast<std::size_t>(j)] == 0))
+                    continue;
+                indices[p] = j;
+                if (distances)
+                    distances[p] = std::sqrt(r2);
+                if (separations)
+                    for (int d = 0; d < dim; ++d)
+                        separations[p][d] = metric.component(xi, xj, d);
+                ++p;
+            }
+        }
+    };
+    if (box.any())
+        countAndFill(periodicMetric);
+    else
+        countAndFill(PlainMetric{});
 }
 
 } // namespace fvp

@@ -64,6 +64,16 @@ public:
     void build(const CellList& cells, std::span<const Vector> positions, double radius,
                std::span<const std::uint8_t> active, const Options& options);
 
+    /// The same list as build() would give for `positions`, `radius`, `active` and `options`,
+    /// bitwise, found among the neighbours of `candidates`: a list (without mask) of a larger
+    /// radius R at earlier positions, from which no particle has moved more than (R - radius)/2
+    /// (minimum image on the periodic axes of `box`, the box the candidates were built in).
+    /// The caller guarantees the displacement bound (VerletNeighbourList does); the cost is
+    /// one pass over the candidates instead of a cell search.
+    void filter(const NeighbourList& candidates, const PeriodicBox& box,
+                std::span<const Vector> positions, double radius,
+                std::span<const std::uint8_t> active, const Options& options);
+
     /// Number of particles of the last build.
     Label size() const { return static_cast<Label>(offsets_.size()) - 1; }
 
@@ -120,6 +130,9 @@ public:
     Label totalPairs() const { return offsets_.back(); }
 
 private:
+    /// Make the pair arrays hold at least `total` entries.
+    void reservePairs(std::size_t total);
+
     template <class T> std::span<const T> range(const std::vector<T>& data, Label i) const {
         const auto b = static_cast<std::size_t>(offsets_[static_cast<std::size_t>(i)]);
         const auto e = static_cast<std::size_t>(offsets_[static_cast<std::size_t>(i) + 1]);

@@ -227,6 +227,11 @@ ParameterSchema FvpSettings::solutionSchema() {
     s.model("viscous", LinearSolver::familyName())
         .defaultModel("iccg")
         .doc("solver of the implicit viscous system (METHOD §4.3)");
+    auto neighbours = sub("neighbours");
+    neighbours->real("skin").unit("dl").defaultValue(0.5).range(0.0, 10.0).doc(
+        "Verlet skin of the neighbour candidates: lists are rebuilt by a cell search only "
+        "when a particle moved skin/2 (results do not depend on it; 0: every time)");
+    s.dict("neighbours", neighbours).doc("neighbour search (speed only)");
     return s;
 }
 
@@ -306,6 +311,7 @@ FvpSettings FvpSettings::fromValues(ParameterValues properties, ParameterValues 
 
     s.pressureSolver = solution.model("pressure");
     s.viscousSolver = solution.model("viscous");
+    s.neighbourSkin = solution.dict("neighbours").real("skin");
     s.properties = std::move(properties);
     s.schemes = std::move(schemes);
     s.solution = std::move(solution);

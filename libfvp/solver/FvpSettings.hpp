@@ -42,6 +42,7 @@
 // system/fvpSolution.yaml
 //     pressure: { type: iccg, iccg: { tolerance: 1e-9, maxIterations: 2000 } }
 //     viscous:  { type: iccg, iccg: { tolerance: 1e-10 } }
+//     neighbours: { skin: 0.5 }     # dl; Verlet candidates (speed only, results unchanged)
 #pragma once
 
 #include "libcore/config/Parameters.hpp"
@@ -123,6 +124,7 @@ struct FvpSettings {
     // system/fvpSolution.yaml
     ModelChoice pressureSolver;
     ModelChoice viscousSolver;
+    double neighbourSkin = 0.5; ///< / dl, VerletNeighbourList
 
     // Sources, for located errors and the start-up print.
     ParameterValues properties, schemes, solution;

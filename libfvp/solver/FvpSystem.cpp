@@ -156,6 +156,7 @@ FvpSystem::FvpSystem(FvpSettings settings, FluidState fluid, double maxDeltaT, T
                        "use a reOverDl at most the scheme kernel's");
     }
     coeffs_ = operatorCoefficients(*kernel_, settings_.laplacianNormalisation);
+    verlet_.setSkin(settings_.neighbourSkin * fluid.spacing);
     constants_.spacing = fluid.spacing;
     constants_.cutoff = kernel_->cutoff();
     constants_.n0 = kernel_->n0();
@@ -322,14 +323,13 @@ void FvpSystem::buildNeighbours(std::span<const Vector> x) {
     active_.resize(n);
     for (std::size_t i = 0; i < n; ++i)
         active_[i] = f_->type[i] != static_cast<std::int32_t>(ParticleType::Inactive) ? 1 : 0;
-    cells_.build(x, kernel_->cutoff(), box_);
-    neighbours_.build(cells_, x, kernel_->cutoff(), active_);
-    w_.resize(at(neighbours_.totalPairs()));
-    ops::pairWeights(*kernel_, neighbours_, w_);
+    verlet_.update(x, kernel_->cutoff(), box_, active_);
+    w_.resize(at(neighbours().totalPairs()));
+    ops::pairWeights(*kernel_, neighbours(), w_);
 }
 
 void FvpSystem::detectSurface() {
-    const Stencil st(neighbours_, w_, f_->type);
+    const Stencil st(neighbours(), w_, f_->type);
     const std::size_t n = at(particles_.size());
     n_.resize(n);
     ops::numberDensity(st, n_);
@@ -338,17 +338,17 @@ void FvpSystem::detectSurface() {
     Label latticeNeighbours = kernel_->lattice().neighbours;
     std::span<const double> nDetect = n_;
     if (surfaceKernel_) {
-        numberDensityOver(neighbours_, f_->type, *surfaceKernel_, box_, xStar_, nSurface);
+        numberDensityOver(neighbours(), f_->type, *surfaceKernel_, box_, xStar_, nSurface);
         nDetect = nSurface;
         n0s = surfaceKernel_->n0();
         latticeNeighbours = surfaceKernel_->lattice().neighbours;
     }
     const double reS = surfaceKernel_ ? surfaceKernel_->cutoff() : kernel_->cutoff();
     surface_.resize(n);
-    const auto offsets = neighbours_.offsets();
-    const auto idx = neighbours_.indices();
-    const auto dist = neighbours_.distances();
-    const auto sep = neighbours_.separations();
+    const auto offsets = neighbours().offsets();
+    const auto idx = neighbours().indices();
+    const auto dist = neighbours().distances();
+    const auto sep = neighbours().separations();
     const double dl = constants_.spacing;
     const bool fvpParallel = useThreads(static_cast<long>(n));
     FVP_OMP_PARALLEL_FOR
@@ -409,7 +409,7 @@ void FvpSystem::provisionalVelocity(double dt, std::span<const Vector> uStar) {
     const std::size_t n = at(particles_.size());
     uTilde_.resize(n);
     visc_.assign(n, Vector::Zero());
-    const Stencil st(neighbours_, w_, f_->type);
+    const Stencil st(neighbours(), w_, f_->type);
     if (settings_.viscosityTreatment != ViscosityTreatment::None && settings_.viscosity > 0.0)
         ops::viscousTerm(st, coeffs_, settings_.wallSlip, mu_, uStar, visc_);
     boundaryNormals(normal_);
@@ -428,9 +428,9 @@ void FvpSystem::boundaryNormals(std::vector<Vector>& out) const {
     // stays valid.
     const std::size_t n = at(particles_.size());
     out.assign(n, Vector::Zero());
-    const auto offsets = neighbours_.offsets();
-    const auto idx = neighbours_.indices();
-    const auto sep = neighbours_.separations();
+    const auto offsets = neighbours().offsets();
+    const auto idx = neighbours().indices();
+    const auto sep = neighbours().separations();
     const std::int32_t dummy = static_cast<std::int32_t>(ParticleType::Dummy);
     for (std::size_t i = 0; i < n; ++i) {
         if (moves(static_cast<Label>(i)) || !isPrescribedType(f_->type[i]))
@@ -468,12 +468,12 @@ Vector FvpSystem::normalVelocity(std::size_t i) const {
 
 void FvpSystem::ppeSource(double dt, long corrector) {
     const std::size_t n = at(particles_.size());
-    const Stencil st(neighbours_, w_, pressureTypes_);
+    const Stencil st(neighbours(), w_, pressureTypes_);
     source_.assign(n, 0.0);
     const double n0 = kernel_->n0();
     const PpeSource kind = settings_.ppeSource;
     auto densityOn = [&](std::span<const Vector> x, std::vector<double>& out) {
-        numberDensityOver(neighbours_, f_->type, *kernel_, box_, x, out);
+        numberDensityOver(neighbours(), f_->type, *kernel_, box_, x, out);
     };
     switch (kind) {
     case PpeSource::DivPaper: {
@@ -552,7 +552,7 @@ NumericalError FvpSystem::solverError(const char* system, const LinearSolveRepor
 
 void FvpSystem::solvePressure(double dt, double t, long stepIndex, long corrector) {
     const std::size_t n = at(particles_.size());
-    const Stencil st(neighbours_, w_, pressureTypes_);
+    const Stencil st(neighbours(), w_, pressureTypes_);
     {
         auto scope = timedScope(timers_, "assembly");
         a_.resize(w_.size());
@@ -567,7 +567,7 @@ void FvpSystem::solvePressure(double dt, double t, long stepIndex, long correcto
         }
         pressureMap_.build(unknown_);
         diag_.assign(n, settings_.compressibility / (dt * dt));
-        assembleSymmetric(neighbours_, pressureMap_, a_, diag_, A_);
+        assembleSymmetric(neighbours(), pressureMap_, a_, diag_, A_);
         const int m = pressureMap_.size();
         b_.resize(m);
         x_.resize(m);
@@ -601,7 +601,7 @@ void FvpSystem::solvePressure(double dt, double t, long stepIndex, long correcto
 
 void FvpSystem::solveVelocity(double dt, double t, long stepIndex) {
     const std::size_t n = at(particles_.size());
-    const Stencil st(neighbours_, w_, f_->type);
+    const Stencil st(neighbours(), w_, f_->type);
     accel_.resize(n);
     {
         auto scope = timedScope(timers_, "assembly");
@@ -633,12 +633,12 @@ void FvpSystem::solveVelocity(double dt, double t, long stepIndex) {
         diag_.resize(n);
         for (std::size_t i = 0; i < n; ++i)
             diag_[i] = rho_[i] / dt;
-        assembleSymmetric(neighbours_, velocityMap_, c_, diag_, M_);
+        assembleSymmetric(neighbours(), velocityMap_, c_, diag_, M_);
         viscousSolver_->setMatrix(M_);
     }
     const int m = velocityMap_.size();
-    const auto offsets = neighbours_.offsets();
-    const auto idx = neighbours_.indices();
+    const auto offsets = neighbours().offsets();
+    const auto idx = neighbours().indices();
     rhs_.resize(m);
     sol_.resize(m);
     for (int d = 0; d < dim; ++d) {
@@ -684,7 +684,7 @@ void FvpSystem::pressureAccelerationOf(std::span<const double> p, std::vector<Ve
         pg = gradientPressure_;
         types = gradientTypes_;
     }
-    const Stencil st(neighbours_, w_, types);
+    const Stencil st(neighbours(), w_, types);
     if (settings_.hydrostaticSplit) {
         // p = q + h, h = rho_l g.r on the current positions r*: the form acts on q, the
         // corrected gradient on h (rho_l g exactly wherever B_i is regular).
@@ -727,7 +727,7 @@ void FvpSystem::addProjectionDefect() {
     // (the previous corrector's, or the previous step's in the first corrector) is a defect
     // correction whose fixed point satisfies div(u~ + dt a^p(p)) = 0 with the operators used.
     const std::size_t n = at(particles_.size());
-    const Stencil st(neighbours_, w_, f_->type);
+    const Stencil st(neighbours(), w_, f_->type);
     pLatest_.assign(f_->pressure.begin(), f_->pressure.end());
     for (std::size_t i = 0; i < n; ++i) {
         const std::int32_t ty = f_->type[i];
@@ -756,10 +756,10 @@ void FvpSystem::extrapolateDummyPressure(std::span<const double> p) {
     const std::size_t n = at(particles_.size());
     gradientPressure_.assign(p.begin(), p.end());
     gradientTypes_.assign(f_->type.begin(), f_->type.end());
-    const auto offsets = neighbours_.offsets();
-    const auto idx = neighbours_.indices();
-    const auto dist = neighbours_.distances();
-    const auto sep = neighbours_.separations();
+    const auto offsets = neighbours().offsets();
+    const auto idx = neighbours().indices();
+    const auto dist = neighbours().distances();
+    const auto sep = neighbours().separations();
     const std::int32_t dummy = static_cast<std::int32_t>(ParticleType::Dummy);
     const std::int32_t wall = static_cast<std::int32_t>(ParticleType::Wall);
     const std::int32_t plate = static_cast<std::int32_t>(ParticleType::Plate);
@@ -791,8 +791,8 @@ void FvpSystem::collide() {
     const std::size_t n = at(particles_.size());
     const double dmin = settings_.collisionDistance * constants_.spacing;
     const double e = settings_.collisionRestitution;
-    const auto offsets = neighbours_.offsets();
-    const auto idx = neighbours_.indices();
+    const auto offsets = neighbours().offsets();
+    const auto idx = neighbours().indices();
     // Old values from the step's work arrays (no allocation in the step loop).
     const std::vector<Vector>& u0 = uStar_; // = velocities before the collision pass
     collisionX_.assign(f_->position.begin(), f_->position.end());
@@ -836,8 +836,8 @@ void FvpSystem::guardWalls() {
     // (relative to the wall's). A particle in front of every wall row is never touched, so runs
     // without penetration are unchanged. Uses the step's neighbour list and normals.
     const std::size_t n = at(particles_.size());
-    const auto offsets = neighbours_.offsets();
-    const auto idx = neighbours_.indices();
+    const auto offsets = neighbours().offsets();
+    const auto idx = neighbours().indices();
     const std::int32_t fluid = static_cast<std::int32_t>(ParticleType::Fluid);
     const double half = 0.5 * constants_.spacing;
     Label count = 0;
@@ -883,8 +883,8 @@ void FvpSystem::computeBoundaryForces() {
     if (groups_.empty())
         return;
     const std::size_t n = at(particles_.size());
-    const auto offsets = neighbours_.offsets();
-    const auto idx = neighbours_.indices();
+    const auto offsets = neighbours().offsets();
+    const auto idx = neighbours().indices();
     const double V = constants_.particleVolume;
     const double face = V / constants_.spacing; // dl^(d-1)
     const bool viscous =
@@ -911,8 +911,8 @@ double FvpSystem::courantRate() const {
     // max |u_ij . e_ij| / rbar over listed pairs with a moving particle, on the current
     // positions (eq. 21); plus |u| / dl for the optional advection limit.
     const std::size_t n = at(particles_.size());
-    const auto offsets = neighbours_.offsets();
-    const auto idx = neighbours_.indices();
+    const auto offsets = neighbours().offsets();
+    const auto idx = neighbours().indices();
     const double R = coeffs_.radius;
     double rate = 0.0;
     for (std::size_t i = 0; i < n; ++i) {

@@ -38,6 +38,7 @@
 #include "libcore/neighbour/CellList.hpp"
 #include "libcore/neighbour/NeighbourList.hpp"
 #include "libcore/neighbour/PeriodicBox.hpp"
+#include "libcore/neighbour/VerletNeighbourList.hpp"
 #include "libcore/particles/ParticleSet.hpp"
 #include "libfvp/kernel/Kernel.hpp"
 #include "libfvp/linear/LinearSolver.hpp"
@@ -195,8 +196,9 @@ private:
     std::vector<double> gradientPressure_;    ///< p with the dummy extrapolation
     std::vector<std::int32_t> gradientTypes_; ///< types with dummy entering grad p
     std::vector<std::int32_t> pressureTypes_; ///< types seen by the pressure sums
-    CellList cells_;
-    NeighbourList neighbours_;
+    /// The neighbour list of the latest positions (buildNeighbours).
+    const NeighbourList& neighbours() const { return verlet_.list(); }
+    VerletNeighbourList verlet_;
     UnknownMap pressureMap_, velocityMap_;
     SparseMatrix A_, M_;
     DenseVector b_, x_, rhs_, sol_;

@@ -6,6 +6,7 @@
 #include "libcore/neighbour/CellList.hpp"
 #include "libcore/neighbour/NeighbourList.hpp"
 #include "libcore/neighbour/PeriodicBox.hpp"
+#include "libcore/neighbour/VerletNeighbourList.hpp"
 #include "libcore/particles/ParticleSet.hpp"
 
 #include <fmt/format.h>
@@ -885,6 +886,99 @@ TEST(NeighbourList, PeriodicIdenticalForAnyThreadCount) {
     for (std::size_t i = 0; i + 1 < offsets.size(); ++i)
         ASSERT_GE(offsets[i + 1] - offsets[i], 18) << "particle " << i;
 #endif
+}
+
+// ---------------------------------------------------------------------------------------------
+// Verlet candidates: the filtered list is the fresh cell search's, bitwise
+// ---------------------------------------------------------------------------------------------
+
+/// Fresh cell search of `x` (the reference a Verlet list must reproduce exactly).
+NeighbourList freshList(const std::vector<Vector>& x, double radius, const PeriodicBox& box,
+                        const std::vector<std::uint8_t>& active) {
+    CellList cells;
+    cells.build(x, radius, box);
+    NeighbourList list;
+    list.build(cells, x, radius, active);
+    return list;
+}
+
+void expectBitwiseSameList(const NeighbourList& a, const NeighbourList& b, int update) {
+    ASSERT_TRUE(bitwiseEqual<Label>(a.offsets(), b.offsets())) << "update " << update;
+    ASSERT_TRUE(bitwiseEqual<Label>(a.indices(), b.indices())) << "update " << update;
+    ASSERT_TRUE(bitwiseEqual<double>(a.distances(), b.distances())) << "update " << update;
+    ASSERT_TRUE(bitwiseEqual<Vector>(a.separations(), b.separations())) << "update " << update;
+    ASSERT_EQ(a.maxNeighbours(), b.maxNeighbours()) << "update " << update;
+}
+
+/// A random walk of a shuffled jittered lattice (steps of `stepSize`, some particles switched
+/// off and on): every update of the Verlet list equals a fresh cell search, and the candidates
+/// are reused between the rebuilds that the walk forces.
+void walkAndCompare(const PeriodicBox& box, double skin, double stepSize, long& rebuilds,
+                    long& updates) {
+    const double re = 3.1;
+    auto x = lattice(40, 30, 1.0, Vector(0.5, 0.5), 0.3, 21);
+    for (auto& p : x)
+        p = box.wrap(p);
+    std::mt19937_64 rng(5);
+    std::shuffle(x.begin(), x.end(), rng);
+    std::uniform_real_distribution<double> u(-stepSize, stepSize);
+    std::vector<std::uint8_t> active(x.size(), 1);
+    VerletNeighbourList verlet;
+    verlet.setSkin(skin);
+    for (int update = 0; update < 60; ++update) {
+        for (auto& p : x) {
+            const double dx = u(rng);
+            p = box.wrap(p + Vector(dx, u(rng)));
+        }
+        active[static_cast<std::size_t>(update * 37) % active.size()] ^= 1;
+        const NeighbourList& list = verlet.update(x, re, box, active);
+        expectBitwiseSameList(list, freshList(x, re, box, active), update);
+    }
+    rebuilds = verlet.rebuilds();
+    updates = verlet.updates();
+}
+
+TEST(VerletNeighbourList, EveryUpdateIsTheFreshCellSearchBitwise) {
+    long rebuilds = 0, updates = 0;
+    // Steps of up to 0.05 dl against a half-skin of 0.25 dl: a rebuild every few updates.
+    walkAndCompare(PeriodicBox(), 0.5, 0.05, rebuilds, updates);
+    EXPECT_EQ(updates, 60);
+    EXPECT_GT(rebuilds, 3);
+    EXPECT_LT(rebuilds, 30);
+}
+
+TEST(VerletNeighbourList, PeriodicUpdatesAreTheFreshCellSearchBitwise) {
+    long rebuilds = 0, updates = 0;
+    walkAndCompare(PeriodicBox(Vector::Zero(), Vector(40.0, 30.0), {true, false}), 0.5, 0.05,
+                   rebuilds, updates);
+    EXPECT_GT(rebuilds, 3);
+    EXPECT_LT(rebuilds, 30);
+}
+
+TEST(VerletNeighbourList, ZeroSkinSearchesEveryTime) {
+    long rebuilds = 0, updates = 0;
+    walkAndCompare(PeriodicBox(), 0.0, 0.05, rebuilds, updates);
+    EXPECT_EQ(rebuilds, updates);
+}
+
+TEST(VerletNeighbourList, MovesBeyondHalfTheSkinForceACellSearch) {
+    const double re = 3.1;
+    std::vector<Vector> x = lattice(10, 10, 1.0);
+    std::vector<std::uint8_t> active(x.size(), 1);
+    VerletNeighbourList verlet;
+    verlet.setSkin(1.0);
+    verlet.update(x, re, PeriodicBox(), active);
+    ASSERT_EQ(verlet.rebuilds(), 1);
+    x[55] += Vector(0.49, 0.0); // within skin/2: the candidates hold
+    verlet.update(x, re, PeriodicBox(), active);
+    EXPECT_EQ(verlet.rebuilds(), 1);
+    x[55] += Vector(0.02, 0.0); // 0.51 > skin/2 from the reference
+    expectBitwiseSameList(verlet.update(x, re, PeriodicBox(), active),
+                          freshList(x, re, PeriodicBox(), active), 2);
+    EXPECT_EQ(verlet.rebuilds(), 2);
+    verlet.update(x, 2.0, PeriodicBox(), active); // another radius: new candidates
+    EXPECT_EQ(verlet.rebuilds(), 3);
+    EXPECT_THROW(verlet.setSkin(-1.0), InternalError);
 }
 
 } // namespace
