@@ -1,0 +1,1 @@
+timeStep: { courant: @COURANT@ }
