@@ -60,4 +60,11 @@ int solverMain(int argc, char** argv, const std::string& application,
     });
 }
 
+void addTimeSelectionOptions(CLI::App& app, std::string& timeSpec, bool& latestTime) {
+    auto* latest = app.add_flag("--latestTime", latestTime, "only the newest time directory");
+    app.add_option("--time", timeSpec,
+                   "times: a range 0.1:0.5 (inclusive, either end may be open) or a list 0,0.2,1")
+        ->excludes(latest);
+}
+
 } // namespace fvp

@@ -8,6 +8,10 @@
 #include <functional>
 #include <string>
 
+namespace CLI {
+class App;
+}
+
 namespace fvp {
 
 /// Run `body` with the built-in models registered; map exceptions to messages and exit codes.
@@ -17,5 +21,10 @@ int guardedMain(const std::string& application, const std::function<int()>& body
 /// only solver module the application accepts.
 int solverMain(int argc, char** argv, const std::string& application,
                const std::string& description, const std::string& requiredSolver);
+
+/// The time selection of the utilities that work on saved time directories (fvpToVTK,
+/// fvpPostProcess, centroidProbe): --latestTime, or --time with a range 0.1:0.5 or a list
+/// 0,0.2,1 (see selectTimeDirectories in libcore/io/TimeDirectories.hpp).
+void addTimeSelectionOptions(CLI::App& app, std::string& timeSpec, bool& latestTime);
 
 } // namespace fvp

@@ -22,7 +22,19 @@ FieldMinMax::FieldMinMax(const ModelChoice& choice, const FunctionObjectContext&
       coeffs_(choice.coeffs) {}
 
 void FieldMinMax::check(const RunState& state) const {
-    checkFieldNames(state.module.particles(), fields_, *coeffs_, "fields", name());
+    const ParticleSet& ps = state.module.particles();
+    checkFieldNames(ps, fields_, *coeffs_, "fields", name());
+    if (!state.savedState)
+        return;
+    for (const auto& f : fields_)
+        if (!ps.field(f).info.flags.restart)
+            throw coeffs_->error(
+                "fields",
+                fmt::format("function object '{}': field '{}' is not saved in the time "
+                            "directories (the solver computes it while it steps), so it has no "
+                            "values on saved times",
+                            name(), f),
+                "leave it out for fvpPostProcess, or monitor it while the solver runs");
 }
 
 void FieldMinMax::execute(const RunState& state) {

@@ -8,6 +8,7 @@
 //         fieldMinMax: { fields: [pressure, velocity] }
 //
 // Output: postProcessing/<name>/<startTime>/fieldMinMax.dat with columns min(f), max(f) per field.
+// On saved times (fvpPostProcess) only the fields the state files hold (FieldFlags::restart).
 #pragma once
 
 #include "libcore/functionObjects/FunctionObject.hpp"

@@ -9,6 +9,11 @@
 //         fieldMinMax: { fields: [pressure, velocity] }
 //
 // The base class owns the write control, so every object gets the same options.
+//
+// The same objects run on saved time directories (fvpPostProcess): the solver module reads each
+// time's state and the object executes once per time, whatever its write control. An object that
+// needs what the state files do not hold (forces of the last step, every DEM sub-step) says so
+// in savedTimesLimitation() and is not run there.
 #pragma once
 
 #include "libcore/selection/Factory.hpp"
@@ -35,6 +40,9 @@ struct RunState {
     double deltaT;
     std::string startTimeName; ///< name of the time the run started from (output directory)
     bool writeTime;            ///< the solver writes its state at this time
+    /// The module read this state from a time directory (fvpPostProcess) instead of computing
+    /// it in a step: particle fields without FieldFlags::restart hold no computed values.
+    bool savedState = false;
 };
 
 /// Context given to a function object's constructor.
@@ -70,6 +78,12 @@ public:
     virtual void end(const RunState& state);
     /// Next time this object must run exactly (adjustableRunTime), or great.
     double nextTargetTime(double now) const;
+
+    /// Why this object cannot run on saved time directories (fvpPostProcess): what it needs that
+    /// the state files do not hold. Empty when it can.
+    virtual std::string savedTimesLimitation() const { return {}; }
+    /// Execute once now, whatever the write control (fvpPostProcess, on each saved time).
+    void executeNow(const RunState& state) { execute(state); }
 
 protected:
     /// Do the work (write a line, a file).

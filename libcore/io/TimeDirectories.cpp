@@ -2,6 +2,7 @@
 
 #include "libcore/error/Error.hpp"
 #include "libcore/io/StateFile.hpp"
+#include "libcore/util/Types.hpp"
 
 #include <fmt/format.h>
 
@@ -113,6 +114,69 @@ std::string timeName(double t, int precision) {
     os.precision(precision);
     os << t;
     return os.str();
+}
+
+namespace {
+
+const InputLocation timeOption{"command line", "--time", -1, -1};
+
+double parseTimeSpec(const std::string& s) {
+    double v = 0;
+    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || p != s.data() + s.size())
+        throw InputError(fmt::format("'{}' is not a time", s), timeOption,
+                         "write --time 0.1:0.5 (a range) or --time 0,0.2 (a list)");
+    return v;
+}
+
+std::string timeNames(const std::vector<TimeDir>& all) {
+    std::string names;
+    for (const auto& t : all)
+        names += (names.empty() ? "" : ", ") + t.name;
+    return names;
+}
+
+} // namespace
+
+std::vector<TimeDir> selectTimeDirectories(const std::vector<TimeDir>& all, const std::string& spec,
+                                           bool latest) {
+    if (all.empty())
+        return all;
+    if (latest)
+        return {all.back()};
+    if (spec.empty())
+        return all;
+    std::vector<TimeDir> out;
+    if (auto colon = spec.find(':'); colon != std::string::npos) {
+        const double lo = colon == 0 ? -great : parseTimeSpec(spec.substr(0, colon));
+        const double hi = colon + 1 == spec.size() ? great : parseTimeSpec(spec.substr(colon + 1));
+        for (const auto& t : all)
+            if (t.value >= lo - 1e-12 && t.value <= hi + 1e-12)
+                out.push_back(t);
+        if (out.empty())
+            throw InputError(fmt::format("no time directory in the range {}", spec), timeOption,
+                             "available times: " + timeNames(all));
+        return out;
+    }
+    std::size_t start = 0;
+    while (start <= spec.size()) {
+        const auto comma = spec.find(',', start);
+        const std::string item = spec.substr(start, comma - start);
+        const double v = parseTimeSpec(item);
+        bool found = false;
+        for (const auto& t : all)
+            if (t.name == item || std::abs(t.value - v) <= 1e-12 * (1 + std::abs(v))) {
+                out.push_back(t);
+                found = true;
+            }
+        if (!found)
+            throw InputError(fmt::format("no time directory '{}'", item), timeOption,
+                             "available times: " + timeNames(all));
+        if (comma == std::string::npos)
+            break;
+        start = comma + 1;
+    }
+    return out;
 }
 
 std::vector<TimeDir> listTimeDirectories(const fs::path& caseDir,

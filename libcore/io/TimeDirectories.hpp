@@ -28,6 +28,14 @@ struct TimeDir {
 std::vector<TimeDir> listTimeDirectories(const std::filesystem::path& caseDir,
                                          const std::string& stateFileName = "state.fvp");
 
+/// The time directories a utility works on (fvpToVTK, fvpPostProcess), as OpenFOAM's time
+/// selection: all of them (empty spec), the newest only (latest), a range "0.1:0.5" (inclusive;
+/// an open end as in ":0.5" or "0.1:") or a list "0,0.2,1" (names or values). InputError at
+/// "command line --time" for a spec that is not a time, a listed time without a directory, a
+/// range that holds none. An empty `all` selects nothing (the caller says what is missing).
+std::vector<TimeDir> selectTimeDirectories(const std::vector<TimeDir>& all, const std::string& spec,
+                                           bool latest);
+
 /// Write caseDir/name atomically. `fill` writes the content into the temporary directory
 /// caseDir/.name.writing/ (a stale one is removed first); then every regular file in it, every
 /// sub-directory and the directory itself are fsynced and it is renamed to caseDir/name. An

@@ -11,6 +11,8 @@
 //
 // Output: <directory>/<case>_<timeIndex>.vtu and <directory>/<case>.pvd. A restarted run keeps
 // the series written before its start time and continues it.
+//
+// Not run by fvpPostProcess on saved times: fvpToVTK converts them (savedTimesLimitation()).
 #pragma once
 
 #include "libcore/functionObjects/FunctionObject.hpp"
@@ -27,6 +29,10 @@ public:
     VtkWrite(const ModelChoice& choice, const FunctionObjectContext& context);
 
     void check(const RunState& state) const override;
+    std::string savedTimesLimitation() const override {
+        return "fvpToVTK converts saved time directories to VTU files (the same files, from the "
+               "saved fields)";
+    }
 
 protected:
     void execute(const RunState& state) override;

@@ -19,6 +19,9 @@
 // libcoupling/solver/CoupledSystem.hpp): pressureFx/Fy and viscousFx/Fy of the fluid,
 // contactMeanFx/Fy (the DEM impulse of the step / dt), gravityFx/Fy (M g), fluidTorque and
 // contactMeanTorque.
+//
+// Runs only while a solver runs: fvpPostProcess refuses it on saved times and says why
+// (savedTimesLimitation() below).
 #pragma once
 
 #include "libcore/functionObjects/FunctionObject.hpp"
@@ -34,6 +37,11 @@ public:
         return "contact force and torque per body (long table: time, bodyId, Fx, Fy, torque)";
     }
     BodyForces(const ModelChoice& choice, const FunctionObjectContext& context);
+
+    std::string savedTimesLimitation() const override {
+        return "the contact forces (and the coupled solver's force split) are those of the last "
+               "DEM sub-step and fluid step, which the state files do not hold";
+    }
 
 protected:
     void execute(const RunState& state) override;

@@ -15,6 +15,9 @@
 //       overlap: { type: overlapStats }
 //
 // Output: postProcessing/<name>/<startTime>/overlapStats.dat
+//
+// Runs only while a solver runs: fvpPostProcess refuses it on saved times and says why
+// (savedTimesLimitation() below).
 #pragma once
 
 #include "libcore/functionObjects/FunctionObject.hpp"
@@ -30,6 +33,11 @@ public:
         return "max and mean contact overlap relative to D (pairs and walls)";
     }
     OverlapStats(const ModelChoice& choice, const FunctionObjectContext& context);
+
+    std::string savedTimesLimitation() const override {
+        return "maxStep and maxSinceStart are maxima over every DEM sub-step, and the contact "
+               "list is built while the solver steps; the state files hold neither";
+    }
 
 protected:
     void execute(const RunState& state) override;

@@ -16,6 +16,9 @@
 //
 // Output: postProcessing/<name>/<startTime>/wallArrival.dat: one line, the arrival time and the
 // bodyId (nothing while no body has arrived).
+//
+// Runs only while a solver runs: fvpPostProcess refuses it on saved times and says why
+// (savedTimesLimitation() below).
 #pragma once
 
 #include "libcore/functionObjects/FunctionObject.hpp"
@@ -35,6 +38,10 @@ public:
 
     void start(const RunState& state) override;
     void end(const RunState& state) override;
+    std::string savedTimesLimitation() const override {
+        return "the arrival is detected after every DEM sub-step, far finer than the saved "
+               "times (a run's arrival is kept in its state files: dem.arrival)";
+    }
 
 protected:
     void execute(const RunState& state) override;

@@ -18,6 +18,9 @@
 // <group>.pressure.Fx, <group>.pressure.Fy, <group>.viscous.Fx, <group>.viscous.Fy,
 // <group>.total.Fx, <group>.total.Fy (N/m in 2D), groups in the order given (default: the
 // solver's order of groupNames()).
+//
+// Runs only while a solver runs: fvpPostProcess refuses it on saved times and says why
+// (savedTimesLimitation() below).
 #pragma once
 
 #include "libcore/functionObjects/FunctionObject.hpp"
@@ -40,6 +43,10 @@ public:
     WallForces(const ModelChoice& choice, const FunctionObjectContext& context);
 
     void check(const RunState& state) const override;
+    std::string savedTimesLimitation() const override {
+        return "the forces are summed over the pair terms of the last step, which the state "
+               "files do not hold";
+    }
 
     /// Indices into `known` of the `wanted` group names (all of `known` when `wanted` is
     /// empty); InputError at `coeffs.groups` with a did-you-mean for an unknown name.

@@ -18,8 +18,8 @@ set_target_properties(noRegistration duplicateModel PROPERTIES
 
 # Everything the cases run; built by default, so `cmake --build` before ctest is enough.
 add_custom_target(badInputDeps ALL)
-add_dependencies(badInputDeps fvpRun fvpInfo testSolverModule makeTestState noRegistration
-    duplicateModel)
+add_dependencies(badInputDeps fvpRun fvpInfo fvpPostProcess centroidProbe testSolverModule makeTestState
+    noRegistration duplicateModel)
 
 find_program(BASH_PROGRAM bash REQUIRED)
 set(runner ${CMAKE_CURRENT_SOURCE_DIR}/runBadInput.sh)

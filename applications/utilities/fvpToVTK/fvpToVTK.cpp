@@ -11,71 +11,14 @@
 #include "libcore/io/StateFile.hpp"
 #include "libcore/io/TimeDirectories.hpp"
 #include "libcore/particles/ParticleSet.hpp"
-#include "libcore/util/Strings.hpp"
 #include "libcore/vtk/VtuWriter.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include <charconv>
 #include <iostream>
 
-namespace {
-
 namespace fs = std::filesystem;
-
-double parseTime(const std::string& s) {
-    double v = 0;
-    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc() || p != s.data() + s.size())
-        throw fvp::InputError(fmt::format("'{}' is not a time", s),
-                              fvp::InputLocation{"command line", "--time", -1, -1},
-                              "write --time 0.1:0.5 (a range) or --time 0,0.2 (a list)");
-    return v;
-}
-
-std::vector<fvp::TimeDir> selectTimes(const std::vector<fvp::TimeDir>& all, const std::string& spec,
-                                      bool latest) {
-    if (latest)
-        return all.empty() ? all : std::vector<fvp::TimeDir>{all.back()};
-    if (spec.empty())
-        return all;
-    std::vector<fvp::TimeDir> out;
-    if (auto colon = spec.find(':'); colon != std::string::npos) {
-        const double lo = colon == 0 ? -fvp::great : parseTime(spec.substr(0, colon));
-        const double hi = colon + 1 == spec.size() ? fvp::great : parseTime(spec.substr(colon + 1));
-        for (const auto& t : all)
-            if (t.value >= lo - 1e-12 && t.value <= hi + 1e-12)
-                out.push_back(t);
-        return out;
-    }
-    std::size_t start = 0;
-    while (start <= spec.size()) {
-        const auto comma = spec.find(',', start);
-        const std::string item = spec.substr(start, comma - start);
-        const double v = parseTime(item);
-        bool found = false;
-        for (const auto& t : all)
-            if (t.name == item || std::abs(t.value - v) <= 1e-12 * (1 + std::abs(v))) {
-                out.push_back(t);
-                found = true;
-            }
-        if (!found) {
-            std::vector<std::string> names;
-            for (const auto& t : all)
-                names.push_back(t.name);
-            throw fvp::InputError(fmt::format("no time directory '{}'", item),
-                                  fvp::InputLocation{"command line", "--time", -1, -1},
-                                  "available times: " + fvp::join(names));
-        }
-        if (comma == std::string::npos)
-            break;
-        start = comma + 1;
-    }
-    return out;
-}
-
-} // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"Convert OpenFVP time directories to VTU files and a .pvd series for ParaView",
@@ -84,8 +27,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> fields;
     bool latest = false;
     app.add_option("-c,--case", caseDir, "case directory")->capture_default_str();
-    app.add_flag("--latestTime", latest, "convert only the newest time directory");
-    app.add_option("--time", timeSpec, "times to convert: a range 0.1:0.5 or a list 0,0.2,1");
+    fvp::addTimeSelectionOptions(app, timeSpec, latest);
     app.add_option("--fields", fields, "fields to write (default: all output fields)")
         ->delimiter(',');
     app.add_option("-d,--directory", directory, "output directory, relative to the case")
@@ -108,7 +50,7 @@ int main(int argc, char** argv) {
                 fmt::format("no time directories with state files in '{}'", c.dir().string()),
                 fvp::InputLocation{c.dir().string(), {}, -1, -1},
                 "run the pre-processing (particleGen) or the solver first");
-        const auto times = selectTimes(all, timeSpec, latest);
+        const auto times = fvp::selectTimeDirectories(all, timeSpec, latest);
         const fs::path out = c.dir() / directory;
         const fs::path pvdFile = out / (c.name() + ".pvd");
         fvp::PvdCollection pvd =

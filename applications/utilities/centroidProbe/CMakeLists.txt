@@ -1,0 +1,1 @@
+openfvp_add_application(centroidProbe SOURCES centroidProbe.cpp LIBS openfvp_appcommon)

@@ -1,0 +1,1 @@
+openfvp_add_application(fvpPostProcess SOURCES fvpPostProcess.cpp LIBS openfvp_appcommon)

@@ -1,0 +1,13 @@
+# Bad-input case 100-postProcess-no-time-directories: fvpPostProcess on a case without time directories
+solver: testParticles
+libs: ["@TEST_PLUGIN@"]
+startFrom: latestTime
+endTime: 0.05
+deltaT: 0.001
+maxDeltaT: 0.01
+writeControl: adjustableRunTime
+writeInterval: 0.01
+functions:
+  minMax:
+    type: fieldMinMax
+    fieldMinMax: { fields: [velocity] }
