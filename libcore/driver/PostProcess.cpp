@@ -166,12 +166,15 @@ PostProcessResult postProcessCase(const PostProcessOptions& o, std::ostream& log
         std::vector<std::string> names;
         for (const auto& d : existing)
             names.push_back(fs::relative(d, runCase.dir()).string());
-        throw InputError(fmt::format("the output directory {} exists already (a run starting at "
-                                     "time {} writes there)",
-                                     join(names), first.name),
+        const bool one = names.size() == 1;
+        throw InputError(fmt::format("the output {} {} {} already (a run starting at time {} "
+                                     "writes there)",
+                                     one ? "directory" : "directories", join(names),
+                                     one ? "exists" : "exist", first.name),
                          InputLocation{"command line", "--time", -1, -1},
                          fmt::format("start the selection at a later time (--time <t>:), move "
-                                     "it away, or replace it with --overwrite"));
+                                     "{} away, or replace {} with --overwrite",
+                                     one ? "it" : "them", one ? "it" : "them"));
     }
 
     const ModelChoice& solverChoice = control.model("solver");

@@ -29,6 +29,10 @@ Vector Centroid::centroid(const std::vector<Vector>& positions, const Vector& or
     return sum / static_cast<double>(positions.size());
 }
 
+void Centroid::check(const RunState& state) const {
+    (void)demSystemOf(state.module, name());
+}
+
 void Centroid::execute(const RunState& state) {
     const DemSystem& dem = demSystemOf(state.module, name());
     if (!file_)

@@ -27,6 +27,8 @@ public:
         return "mean of the body centres over a length L (eq. 48): x_aver/L, y_aver/L";
     }
     Centroid(const ModelChoice& choice, const FunctionObjectContext& context);
+    /// The case must have bodies (refused before anything is written).
+    void check(const RunState& state) const override;
 
     /// (x_aver, y_aver) of a body set relative to `origin` (m); NaN for no bodies.
     static Vector centroid(const std::vector<Vector>& positions, const Vector& origin);

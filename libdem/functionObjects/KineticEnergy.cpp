@@ -20,6 +20,10 @@ KineticEnergy::Energy KineticEnergy::of(const BodyFields& f) {
     return e;
 }
 
+void KineticEnergy::check(const RunState& state) const {
+    (void)demSystemOf(state.module, name());
+}
+
 void KineticEnergy::execute(const RunState& state) {
     const DemSystem& dem = demSystemOf(state.module, name());
     if (!file_)

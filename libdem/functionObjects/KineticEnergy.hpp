@@ -26,6 +26,8 @@ public:
         return "translational and rotational kinetic energy of the bodies (J/m)";
     }
     KineticEnergy(const ModelChoice& choice, const FunctionObjectContext& context);
+    /// The case must have bodies (refused before anything is written).
+    void check(const RunState& state) const override;
 
     struct Energy {
         double translational = 0.0, rotational = 0.0, maxSpeed = 0.0;

@@ -35,22 +35,22 @@ ls -d -- -1 -0.995 -0.99 -0.985 -0.98 > /dev/null
 
 # Every time from the start: the run's own output is there, so nothing is written.
 before=$(find postProcessing -type f | sort | xargs md5sum)
-expectFailure 2 "output directory .*postProcessing/centroid/-1.* exists already" fvpPostProcess
+expectFailure 2 "output directories .*postProcessing/centroid/-1.* exist already" fvpPostProcess
 [ "$before" = "$(find postProcessing -type f | sort | xargs md5sum)" ] || fail "refusal wrote"
 
 # From the second time: postProcessing/<name>/-0.995/, beside the run's -1/.
 fvpPostProcess --time -0.995: | tee log.fvpPostProcess
 grep -q "Skipped arrival (wallArrival): the arrival is detected after every DEM sub-step" log.fvpPostProcess
 grep -q "Skipped overlap (overlapStats)" log.fvpPostProcess
-compare postProcessing/centroid/-1/centroid.dat postProcessing/centroid/-0.995/centroid.dat
-compare postProcessing/energy/-1/kineticEnergy.dat postProcessing/energy/-0.995/kineticEnergy.dat
+compare postProcessing/centroid/-1/centroid.dat postProcessing/centroid/-0.995/centroid.dat 4
+compare postProcessing/energy/-1/kineticEnergy.dat postProcessing/energy/-0.995/kineticEnergy.dat 2
 [ "$(grep -vc '^#' postProcessing/centroid/-0.995/centroid.dat)" -eq 4 ] || fail "centroid: not 4 times"
 
 # centroidProbe: the controlDict's centroid entry, or one given by --length.
 centroidProbe --latestTime --overwrite | tee log.centroidProbe
 compare postProcessing/centroid/-1/centroid.dat postProcessing/centroid/-0.98/centroid.dat
 centroidProbe --time -0.99,-0.98 --length 0.26 --overwrite > log.centroidProbe2
-compare postProcessing/centroid/-1/centroid.dat postProcessing/centroid/-0.99/centroid.dat
+compare postProcessing/centroid/-1/centroid.dat postProcessing/centroid/-0.99/centroid.dat 2
 centroidProbe --time -0.99 --length 0.13 --overwrite > log.centroidProbe3
 awk '!/^#/ {print $2}' postProcessing/centroid/-0.99/centroid.dat > half.txt
 awk '$1 == "-0.99" {printf "%.12g\n", 2 * $2}' postProcessing/centroid/-1/centroid.dat > full.txt
@@ -67,14 +67,14 @@ fvp=$work/fvp
 cp -r "$root/tutorials/fvp/hydrostaticTank" "$fvp"
 cd "$fvp"
 sed -i "s/^spacing: .*/spacing: 2.0e-3/" system/particleGenDict.yaml
-sed -i -e "s/^endTime: .*/endTime: 0.01/" -e "s/^writeInterval: .*/writeInterval: 0.0025/" \
-    -e "/^  vtk:/,\$d" system/controlDict.yaml
+sed -i -e "s/^endTime: .*/endTime: 0.01/" -e "s/writeInterval: 0.005\$/writeInterval: 0.0025/" \
+    -e "s/^writeInterval: .*/writeInterval: 0.0025/" -e "/^  vtk:/,\$d" system/controlDict.yaml
 particleGen > log.particleGen
 fvpFlow > log.fvpFlow
 fvpPostProcess --time 0.0025: | tee log.fvpPostProcess
 grep -q "Skipped walls (wallForces): the forces are summed over the pair terms" log.fvpPostProcess
-compare postProcessing/bottom/0/pressureProbes.dat postProcessing/bottom/0.0025/pressureProbes.dat
-compare postProcessing/fluid/0/fluidStatistics.dat postProcessing/fluid/0.0025/fluidStatistics.dat
+compare postProcessing/bottom/0/pressureProbes.dat postProcessing/bottom/0.0025/pressureProbes.dat 4
+compare postProcessing/fluid/0/fluidStatistics.dat postProcessing/fluid/0.0025/fluidStatistics.dat 4
 # A type that is not in controlDict, with coefficients from the command line.
 fvpPostProcess --func surfaceElevation --coeffs '{points: [0.03], bulkFraction: 0.5}' --latestTime
 elevation=$(awk '!/^#/ {print $2}' postProcessing/surfaceElevation/0.01/surfaceElevation.dat)

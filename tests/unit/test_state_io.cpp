@@ -8,6 +8,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <bit>
@@ -562,6 +563,37 @@ TEST_F(TimeDirectoriesTest, ListsOnlyCompleteNumericDirectoriesSorted) {
 
     EXPECT_TRUE(listTimeDirectories(dir(), "other.fvp").empty());
     EXPECT_THROW(listTimeDirectories(dir() / "missing"), IoError);
+}
+
+TEST(TimeSelection, AllLatestRangesAndLists) {
+    std::vector<TimeDir> all;
+    for (const char* n : {"-0.5", "0", "0.1", "0.2", "1e-05", "1"})
+        all.push_back(TimeDir{n, std::stod(n), n});
+    std::sort(all.begin(), all.end(),
+              [](const TimeDir& a, const TimeDir& b) { return a.value < b.value; });
+    EXPECT_EQ(names(selectTimeDirectories(all, "", false)).size(), 6u);
+    EXPECT_EQ(names(selectTimeDirectories(all, "", true)), (std::vector<std::string>{"1"}));
+    EXPECT_EQ(names(selectTimeDirectories(all, "0.1:0.2", false)),
+              (std::vector<std::string>{"0.1", "0.2"}));
+    EXPECT_EQ(names(selectTimeDirectories(all, ":0", false)),
+              (std::vector<std::string>{"-0.5", "0"}));
+    EXPECT_EQ(names(selectTimeDirectories(all, "0.2:", false)),
+              (std::vector<std::string>{"0.2", "1"}));
+    EXPECT_EQ(names(selectTimeDirectories(all, "1,0.00001,-0.5", false)),
+              (std::vector<std::string>{"1", "1e-05", "-0.5"}));
+    EXPECT_TRUE(selectTimeDirectories({}, "0.1:0.2", false).empty());
+}
+
+TEST(TimeSelection, BadSpecsAreInputErrorsAtTheOption) {
+    const std::vector<TimeDir> all{{"0", 0.0, "0"}, {"0.1", 0.1, "0.1"}};
+    for (const char* spec : {"0.1:x", "abc", "0,0.3", "2:3", "0,,0.1"}) {
+        try {
+            selectTimeDirectories(all, spec, false);
+            ADD_FAILURE() << spec << " was accepted";
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.location().keyPath, "--time") << spec;
+        }
+    }
 }
 
 TEST_F(TimeDirectoriesTest, WriteCreatesAndReplacesAtomically) {
