@@ -22,6 +22,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const InputLocation funcOption{"command line", "--func", -1, -1};
+const InputLocation coeffsOption{"command line", "--coeffs", -1, -1};
 
 /// The `functions:` block of one object built from the command line: type `type`, instance
 /// `name`, coefficients `coefficients` (YAML map text, may be empty).
@@ -30,10 +31,19 @@ std::vector<ModelChoice> commandLineChoices(const std::string& name, const std::
     YAML::Node entry;
     entry["type"] = type;
     if (!coefficients.empty()) {
-        const YAML::Node coeffs = YAML::Load(coefficients);
+        YAML::Node coeffs;
+        try {
+            coeffs = YAML::Load(coefficients);
+        } catch (const YAML::Exception& e) {
+            throw InputError(
+                fmt::format("--coeffs '{}' is not valid YAML: {}", coefficients, e.msg),
+                coeffsOption,
+                "write a YAML map, e.g. --coeffs '{length: 0.26}' (a space after "
+                "each colon)");
+        }
         if (!coeffs.IsMap())
             throw InputError(fmt::format("--coeffs '{}' is not a YAML map", coefficients),
-                             InputLocation{"command line", "--coeffs", -1, -1},
+                             coeffsOption,
                              "write the coefficients as a map, e.g. --coeffs '{length: 0.26}'");
         entry[type] = coeffs;
     }
@@ -52,8 +62,7 @@ std::vector<ModelChoice> chooseFunctions(const PostProcessOptions& o,
                                          const std::vector<ModelChoice>& entries) {
     if (o.function.empty()) {
         if (!o.coefficients.empty())
-            throw InputError("--coeffs needs --func",
-                             InputLocation{"command line", "--coeffs", -1, -1},
+            throw InputError("--coeffs needs --func", coeffsOption,
                              "name the function object the coefficients are for with --func");
         if (entries.empty())
             throw InputError("system/controlDict.yaml has no function objects (functions:)",
@@ -134,8 +143,8 @@ PostProcessResult postProcessCase(const PostProcessOptions& o, std::ostream& log
                                          "directories: {}",
                                          f->name(), f->type(), why),
                              funcOption,
-                             "it runs only while the solver runs: add it to "
-                             "functions: in system/controlDict.yaml and run the case");
+                             "run it while the solver runs (functions: in "
+                             "system/controlDict.yaml)");
         if (!why.empty())
             result.skipped.push_back(fmt::format("{} ({}): {}", f->name(), f->type(), why));
         else if (!f->enabled() && !named)
