@@ -8,13 +8,36 @@
 // Output: postProcessing/<name>/<firstTime>/centroid.dat (x_aver/L, y_aver/L), printed too.
 #include "AppMain.hpp"
 
+#include "libcore/driver/Case.hpp"
 #include "libcore/driver/PostProcess.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+
+namespace {
+
+/// Whether system/controlDict.yaml has a function object of type centroid (a missing or
+/// unreadable case is left for postProcessCase to report).
+bool hasCentroidEntry(const std::filesystem::path& caseDir) {
+    fvp::Case c(caseDir);
+    if (!c.hasFile("system/controlDict.yaml"))
+        return true;
+    const fvp::Dictionary functions = c.dictionary("system/controlDict.yaml").optional("functions");
+    if (!functions.isMap())
+        return true;
+    for (const auto& name : functions.keys()) {
+        const fvp::Dictionary entry = functions.at(name);
+        if (entry.isMap() && entry.has("type") && entry.get<std::string>("type") == "centroid")
+            return true;
+    }
+    return false;
+}
+
+} // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"The centroid series (x_aver/L, y_aver/L, eq. 48) of the bodies on the saved "
@@ -50,6 +73,11 @@ int main(int argc, char** argv) {
                                    : fmt::format("{{length: {:.17g}, origin: [{:.17g}, {:.17g}]}}",
                                                  length, origin[0], origin[1]);
     return fvp::guardedMain("centroidProbe", [&] {
+        if (length <= 0.0 && std::filesystem::is_directory(caseDir) && !hasCentroidEntry(caseDir))
+            throw fvp::InputError("system/controlDict.yaml has no centroid function object, so "
+                                  "the normalising length L is not known",
+                                  fvp::InputLocation{"command line", "--length", -1, -1},
+                                  "give it with --length L (m), e.g. the tank length");
         const fvp::PostProcessResult r = fvp::postProcessCase(options, std::cout);
         for (const auto& dir : r.outputDirs) {
             std::ifstream in(dir / "centroid.dat");
