@@ -38,7 +38,7 @@ struct PostProcessOptions {
 
 struct PostProcessResult {
     std::vector<std::string> executed;             ///< instance names of the objects that ran
-    std::vector<std::string> skipped;              ///< "name: reason" of the entries left out
+    std::vector<std::string> skipped;              ///< "name (type): reason" of those left out
     std::vector<std::filesystem::path> outputDirs; ///< postProcessing/<name>/<firstTime>/
     std::size_t times = 0;                         ///< time directories processed
 };
