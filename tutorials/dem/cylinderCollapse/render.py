@@ -1,0 +1,17 @@
+#!/usr/bin/python3
+"""Frames of the cylinder collapse (Zhang et al. 2009, Fig. 6): the cylinders by body.
+
+  fvpRender --script render.py            (Allrun does this; headless through Xvfb)
+  fvpRender --script render.py -t all     every frame (an animation); any fvpRender option
+  pvbatch render.py                       with ParaView's Python, under X
+
+Frames: render/<case>_<colouring>_<frame>.png. Options: fvpRender --help.
+"""
+import os
+import sys
+
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, "..", "..", "..", "bin"))
+from fvpRenderLib import render_tutorial  # noqa: E402
+
+render_tutorial(here, "layers*/VTK/*.pvd", ["-c", "body", "-t", "0,0.1,0.2,0.3,0.5"])

@@ -1,0 +1,17 @@
+#!/usr/bin/python3
+"""Frames of the dam breaks: the water by pressure, the tank grey.
+
+  fvpRender --script render.py            (Allrun does this; headless through Xvfb)
+  fvpRender --script render.py -t all     every frame (an animation); any fvpRender option
+  pvbatch render.py                       with ParaView's Python, under X
+
+Frames: render/<case>_<colouring>_<frame>.png. Options: fvpRender --help.
+"""
+import os
+import sys
+
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, "..", "..", "..", "bin"))
+from fvpRenderLib import render_tutorial  # noqa: E402
+
+render_tutorial(here, "*-*/VTK/*.pvd", ["-c", "pressure", "--hide", "dummy", "-t", "0,0.05,0.1,0.15,0.2,0.25"])
