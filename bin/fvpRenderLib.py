@@ -128,18 +128,22 @@ class Frame:
 
 
 def select_times(frames, spec):
-    """Frames chosen by --times: all, latest, or a comma-separated list (nearest frame each)."""
+    """Frames chosen by --times: all, latest, or a comma-separated list of times (the nearest
+    frame each; the word latest may be one of them)."""
     if spec == "all":
         return list(enumerate(frames))
     if spec == "latest":
         return [(len(frames) - 1, frames[-1])]
     chosen = []
     for word in spec.split(","):
-        try:
-            t = float(word)
-        except ValueError:
-            raise RenderError(f"--times '{spec}': '{word}' is not a time; give all, latest or "
-                              "a list such as 0,0.1,0.35")
+        if word == "latest":
+            t = frames[-1][0]
+        else:
+            try:
+                t = float(word)
+            except ValueError:
+                raise RenderError(f"--times '{spec}': '{word}' is not a time; give all, latest "
+                                  "or a list such as 0,0.1,0.35,latest")
         k = min(range(len(frames)), key=lambda i: abs(frames[i][0] - t))
         if (k, frames[k]) not in chosen:
             chosen.append((k, frames[k]))
@@ -447,8 +451,8 @@ def parse(argv):
                    help="type, body, or a point array: pressure, velocity (magnitude), "
                         "velocity:x ... (default: type)")
     p.add_argument("-t", "--times", default="latest",
-                   help="all, latest, or a list of times such as 0,0.1,0.35 (the nearest frame "
-                        "each; default: latest)")
+                   help="all, latest, or a list of times such as 0,0.1,0.35,latest (the nearest "
+                        "frame each; default: latest)")
     p.add_argument("-o", "--output", default="render/{case}_{colour}_{index:04d}.png",
                    help="output pattern; {case}, {colour}, {index} (frame in the series) and "
                         "{time} are replaced (default: render/{case}_{colour}_{index:04d}.png)")
@@ -531,14 +535,16 @@ def render(args):
     return written
 
 
-def render_tutorial(tutorial, pattern, defaults, argv=None):
-    """A tutorial's render.py: render every series matching pattern (relative to the tutorial)
-    with the tutorial's default options; options on the command line come after them and so
-    override them (e.g. render.py -t all). Frames go to <tutorial>/render/."""
+def render_tutorial(tutorial, patterns, defaults, argv=None):
+    """A tutorial's render.py: render every series matching the glob pattern(s), relative to
+    the tutorial, with the tutorial's default options; options on the command line come after
+    them and so override them (e.g. render.py -t all). Frames go to <tutorial>/render/."""
     argv = sys.argv[1:] if argv is None else argv
-    series = sorted(glob.glob(os.path.join(tutorial, pattern)))
+    patterns = [patterns] if isinstance(patterns, str) else patterns
+    series = sorted(f for p in patterns for f in glob.glob(os.path.join(tutorial, p)))
     if not series:
-        sys.exit(f"render.py: no series {pattern} in {tutorial}: run ./Allrun first")
+        sys.exit(f"render.py: no series {' or '.join(patterns)} in {tutorial}: run ./Allrun "
+                 "first")
     out = os.path.join(tutorial, "render", "{case}_{colour}_{index:04d}.png")
     for s in series:
         main([s, "-o", out] + list(defaults) + list(argv))

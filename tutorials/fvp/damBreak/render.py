@@ -14,4 +14,5 @@ here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "..", "..", "bin"))
 from fvpRenderLib import render_tutorial  # noqa: E402
 
-render_tutorial(here, "*-*/VTK/*.pvd", ["-c", "pressure", "--hide", "dummy", "-t", "0,0.05,0.1,0.15,0.2,0.25"])
+render_tutorial(here, "*-*/VTK/*.pvd",
+                ["-c", "pressure", "--hide", "dummy", "-t", "0,0.05,0.1,0.15,0.2,0.25"])

@@ -14,4 +14,5 @@ here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "..", "..", "bin"))
 from fvpRenderLib import render_tutorial  # noqa: E402
 
-render_tutorial(here, "VTK/*.pvd", ["-c", "type", "--hide", "dummy", "-t", "0,0.1,0.2,0.3,0.4,0.5,0.6"])
+render_tutorial(here, ["VTK/*.pvd", "short/VTK/*.pvd"],
+                ["-c", "type", "--hide", "dummy", "-t", "0,0.1,0.2,0.3,0.4,0.5,0.6"])

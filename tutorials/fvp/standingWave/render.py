@@ -14,4 +14,5 @@ here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "..", "..", "bin"))
 from fvpRenderLib import render_tutorial  # noqa: E402
 
-render_tutorial(here, "h*/VTK/*.pvd", ["-c", "velocity", "--hide", "dummy", "-t", "0,0.15,0.3,0.45,0.6"])
+render_tutorial(here, "h*/VTK/*.pvd",
+                ["-c", "velocity", "--hide", "dummy", "-t", "0,0.15,0.3,0.45,0.6"])

@@ -14,4 +14,6 @@ here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "..", "..", "bin"))
 from fvpRenderLib import render_tutorial  # noqa: E402
 
-render_tutorial(here, "layers*-*/VTK/*.pvd", ["-c", "body", "--fluid-opacity", "0.45", "--hide", "dummy", "-t", "0,0.1,0.2,0.35,0.5"])
+render_tutorial(here, "layers*-*/VTK/*.pvd",
+                ["-c", "body", "--fluid-opacity", "0.45", "--hide", "dummy",
+                 "-t", "0,0.1,0.2,0.35,0.5"])

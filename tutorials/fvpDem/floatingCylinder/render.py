@@ -14,4 +14,5 @@ here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "..", "..", "bin"))
 from fvpRenderLib import render_tutorial  # noqa: E402
 
-render_tutorial(here, "rho*/VTK/*.pvd", ["-c", "pressure", "--scalar-types", "fluid", "-t", "0,latest"])
+render_tutorial(here, "rho*/VTK/*.pvd",
+                ["-c", "pressure", "--scalar-types", "fluid", "-t", "0,latest"])
