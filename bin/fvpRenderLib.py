@@ -116,8 +116,12 @@ class Frame:
                        for k in range(pd.GetNumberOfArrays())}
         if "type" in self.arrays:
             self.type = self.arrays["type"].astype(int)
+        elif "bodyId" in self.arrays:  # demFlow: one particle per rigid body
+            self.type = np.full(len(self.points), TYPES.index("solid"))
         else:  # a series written without the type field: everything is drawn as fluid
             self.type = np.zeros(len(self.points), dtype=int)
+        # demFlow's particles are whole discs of their own diameter.
+        self.diameter = self.arrays.get("diameter")
 
     def field(self, name):
         if name not in self.arrays:
@@ -231,7 +235,8 @@ def cool_to_warm(lo, hi):
 
 
 def disc_actor(points, radius, colour=None, values=None, table=None, opacity=1.0, z=0.0):
-    """Discs of the given radius (world units) at the points, one colour or mapped values."""
+    """Discs at the points of the given radius (world units; a number or one per point), of
+    one colour or of mapped values."""
     pts = vtkPoints()
     xyz = np.zeros((len(points), 3))
     xyz[:, :points.shape[1]] = points[:, :3]
@@ -246,7 +251,14 @@ def disc_actor(points, radius, colour=None, values=None, table=None, opacity=1.0
     poly.SetVerts(verts)
     mapper = vtkPointGaussianMapper()
     mapper.SetInputData(poly)
-    mapper.SetScaleFactor(radius)
+    if np.ndim(radius):
+        radii = numpy_to_vtk(np.ascontiguousarray(radius, dtype=float), deep=True)
+        radii.SetName("radius")
+        poly.GetPointData().AddArray(radii)
+        mapper.SetScaleArray("radius")
+        mapper.SetScaleFactor(1.0)
+    else:
+        mapper.SetScaleFactor(radius)
     mapper.SetSplatShaderCode(DISC_SHADER)
     mapper.EmissiveOff()
     actor = vtkActor()
@@ -294,8 +306,8 @@ def swatch(x0, y0, x1, y1, colour):
 
 
 class Scene:
-    def __init__(self, args, bounds, spacing, colouring, value_range):
-        self.args, self.bounds, self.spacing = args, bounds, spacing
+    def __init__(self, args, bounds, spacing, colouring, value_range, present):
+        self.args, self.bounds, self.spacing, self.present = args, bounds, spacing, present
         self.colouring, self.value_range = colouring, value_range
         self.window = vtkRenderWindow()
         self.window.SetOffScreenRendering(1)
@@ -332,7 +344,7 @@ class Scene:
         if self.colouring.is_scalar:
             self.legend.AddActor2D(self._colour_bar())
             return
-        names = [t for t in TYPES[:5] if t not in self.args.hide]
+        names = [t for t in TYPES[:5] if t not in self.args.hide and t in self.present]
         font = max(10, self.args.size[1] // 40)
         row = 1.8 * font / self.args.size[1]
         for k, name in enumerate(names):
@@ -391,7 +403,10 @@ class Scene:
 
     def actors(self, frame):
         c, args = self.colouring, self.args
-        radius = 0.5 * self.spacing * args.disc_scale
+        if frame.diameter is not None and not args.spacing:
+            radii = 0.5 * frame.diameter.astype(float) * args.disc_scale
+        else:
+            radii = np.full(len(frame.points), 0.5 * self.spacing * args.disc_scale)
         layers = {"wall": 0, "dummy": 0, "plate": 1, "fluid": 2, "solid": 3}
         dz = 1e-3 * (self.bounds[1] - self.bounds[0] + self.bounds[3] - self.bounds[2])
         out = []
@@ -402,17 +417,18 @@ class Scene:
             opacity = args.fluid_opacity if name == "fluid" else 1.0
             z = layers[name] * dz
             if name in c.coloured_types():
-                out.append(disc_actor(frame.points[mask], radius, values=c.scalar(frame)[mask],
-                                      table=self.table, opacity=opacity, z=z))
+                out.append(disc_actor(frame.points[mask], radii[mask],
+                                      values=c.scalar(frame)[mask], table=self.table,
+                                      opacity=opacity, z=z))
             elif c.spec == "body" and name == "solid" and "bodyId" in frame.arrays:
                 ids = frame.arrays["bodyId"][mask].astype(int)
                 for b in np.unique(ids):
                     colour = BODY_COLOURS[int(b) % len(BODY_COLOURS)]
-                    out.append(disc_actor(frame.points[mask][ids == b], radius, colour=colour,
-                                          z=z))
+                    out.append(disc_actor(frame.points[mask][ids == b], radii[mask][ids == b],
+                                          colour=colour, z=z))
             else:
-                out.append(disc_actor(frame.points[mask], radius, colour=TYPE_COLOURS[name],
-                                      opacity=opacity, z=z))
+                out.append(disc_actor(frame.points[mask], radii[mask],
+                                      colour=TYPE_COLOURS[name], opacity=opacity, z=z))
         return out
 
     def render(self, frame, path):
@@ -511,7 +527,12 @@ def render(args):
     colouring = Colouring(args.colour, args.scalar_types)
     loaded = [(k, Frame(path, t)) for k, (t, path) in chosen]
     first = Frame(frames[0][1], frames[0][0]) if chosen[0][0] != 0 else loaded[0][1]
-    spacing = args.spacing or estimate_spacing(first.points)
+    if args.spacing:
+        spacing = args.spacing
+    elif first.diameter is not None:
+        spacing = float(np.median(first.diameter))
+    else:
+        spacing = estimate_spacing(first.points)
     bounds = args.bounds or view_bounds(first, spacing)
     value_range = None
     if colouring.is_scalar:
@@ -524,7 +545,8 @@ def render(args):
             values = np.concatenate(values) if values else np.zeros(1)
             values = values[np.isfinite(values)]
             value_range = (float(values.min()), float(values.max())) if len(values) else (0, 1)
-    scene = Scene(args, bounds, spacing, colouring, value_range)
+    present = {TYPES[k] for _, f in loaded for k in np.unique(f.type) if 0 <= k < len(TYPES)}
+    scene = Scene(args, bounds, spacing, colouring, value_range, present)
     written = []
     for k, frame in loaded:
         path = args.output.format(case=case, colour=args.colour.replace(":", "_"), index=k,
