@@ -350,6 +350,9 @@ class Scene:
         for k, name in enumerate(names):
             y = 0.9 - k * row
             colour = TYPE_COLOURS[name]
+            if name == "fluid":  # the translucent water as it shows on the background
+                a = self.args.fluid_opacity
+                colour = tuple(a * c + (1.0 - a) * b for c, b in zip(colour, BACKGROUND))
             if name == "solid" and self.colouring.spec == "body":
                 colour, name = BODY_COLOURS[0], "solid (by body)"
             self.legend.AddActor2D(swatch(0.05, y, 0.15, y + 0.7 * row, colour))
