@@ -18,6 +18,7 @@ Colourings (--colour):
 """
 import argparse
 import glob
+import math
 import os
 import sys
 import xml.etree.ElementTree as ET
@@ -306,6 +307,9 @@ def swatch(x0, y0, x1, y1, colour):
 
 
 class Scene:
+    """The render window: the particle view with the time text and, beside it, the colour bar
+    or the type legend; the camera stays fixed for every frame."""
+
     def __init__(self, args, bounds, spacing, colouring, value_range, present):
         self.args, self.bounds, self.spacing, self.present = args, bounds, spacing, present
         self.colouring, self.value_range = colouring, value_range
@@ -319,12 +323,12 @@ class Scene:
         self.view.SetViewport(0.0, 0.0, 1.0 - bar, 1.0)
         self.view.SetBackground(*BACKGROUND)
         self.window.AddRenderer(self.view)
-        self.legend = vtkRenderer()
-        self.legend.SetViewport(1.0 - bar, 0.0, 1.0, 1.0)
-        self.legend.SetBackground(*BACKGROUND)
-        self.window.AddRenderer(self.legend)
         self.table = self._table()
         if bar > 0:
+            self.legend = vtkRenderer()
+            self.legend.SetViewport(1.0 - bar, 0.0, 1.0, 1.0)
+            self.legend.SetBackground(*BACKGROUND)
+            self.window.AddRenderer(self.legend)
             self._legend()
         self.text = vtkTextActor()
         self.text.GetTextProperty().SetFontSize(max(12, args.size[1] // 30))
@@ -401,7 +405,6 @@ class Scene:
         cam.SetPosition(cx, cy, 10.0 * half_h + 1.0)
         cam.SetViewUp(0, 1, 0)
         cam.SetParallelScale(half_h)
-        self.view.ResetCameraClippingRange(xmin, xmax, ymin, ymax, -1.0, 1.0)
         cam.SetClippingRange(1e-3 * half_h, 100.0 * half_h + 10.0)
 
     def actors(self, frame):
@@ -520,6 +523,25 @@ def view_bounds(frame, spacing):
     return [lo[0], hi[0], lo[1], hi[1]]
 
 
+def survey(chosen, colouring):
+    """The particle types present in the frames and the range of the colouring's scalar over
+    them (None unless it is a scalar), read one frame at a time: a long series is never held
+    in memory at once."""
+    present, lo, hi = set(), math.inf, -math.inf
+    codes = [TYPES.index(t) for t in colouring.scalar_types]
+    for _, (t, path) in chosen:
+        frame = Frame(path, t)
+        present |= {TYPES[k] for k in np.unique(frame.type) if 0 <= k < len(TYPES)}
+        if colouring.is_scalar:
+            v = colouring.scalar(frame)[np.isin(frame.type, codes)]
+            v = v[np.isfinite(v)]
+            if len(v):
+                lo, hi = min(lo, float(v.min())), max(hi, float(v.max()))
+    if not colouring.is_scalar:
+        return present, None
+    return present, (lo, hi) if lo <= hi else (0.0, 1.0)
+
+
 def render(args):
     """Render the frames of args (parsed by parse); returns the PNG paths written."""
     frames = read_series(args.series)
@@ -528,8 +550,7 @@ def render(args):
     if args.series.endswith(".vtu"):
         case = case.rsplit("_", 1)[0]
     colouring = Colouring(args.colour, args.scalar_types)
-    loaded = [(k, Frame(path, t)) for k, (t, path) in chosen]
-    first = Frame(frames[0][1], frames[0][0]) if chosen[0][0] != 0 else loaded[0][1]
+    first = Frame(frames[0][1], frames[0][0])
     if args.spacing:
         spacing = args.spacing
     elif first.diameter is not None:
@@ -537,21 +558,13 @@ def render(args):
     else:
         spacing = estimate_spacing(first.points)
     bounds = args.bounds or view_bounds(first, spacing)
-    value_range = None
-    if colouring.is_scalar:
-        if args.range:
-            value_range = tuple(args.range)
-        else:
-            values = [colouring.scalar(f)[np.isin(f.type, [TYPES.index(t) for t in
-                                                          colouring.scalar_types])]
-                      for _, f in loaded]
-            values = np.concatenate(values) if values else np.zeros(1)
-            values = values[np.isfinite(values)]
-            value_range = (float(values.min()), float(values.max())) if len(values) else (0, 1)
-    present = {TYPES[k] for _, f in loaded for k in np.unique(f.type) if 0 <= k < len(TYPES)}
+    present, value_range = survey(chosen, colouring)
+    if args.range:
+        value_range = tuple(args.range)
     scene = Scene(args, bounds, spacing, colouring, value_range, present)
     written = []
-    for k, frame in loaded:
+    for k, (t, vtu) in chosen:
+        frame = Frame(vtu, t)
         path = args.output.format(case=case, colour=args.colour.replace(":", "_"), index=k,
                                   time=f"{frame.time:g}")
         scene.render(frame, path)

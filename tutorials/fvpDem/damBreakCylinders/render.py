@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Frames of the dam break with cylinder layers at the times of the paper's Figs. 10, 11 and 14 (Zhang et al. 2009): water translucent blue, each cylinder its own colour.
+"""Frames of the dam break with cylinder layers at the times of the paper's Figs. 10, 11 and 14
+(Zhang et al. 2009): the water translucent blue, each cylinder its own colour.
 
   fvpRender --script render.py            (Allrun does this; headless through Xvfb)
   fvpRender --script render.py -t all     every frame (an animation); any fvpRender option
