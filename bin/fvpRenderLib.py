@@ -581,8 +581,11 @@ def render_tutorial(tutorial, patterns, defaults, argv=None):
     patterns = [patterns] if isinstance(patterns, str) else patterns
     series = sorted(f for p in patterns for f in glob.glob(os.path.join(tutorial, p)))
     if not series:
-        sys.exit(f"render.py: no series {' or '.join(patterns)} in {tutorial}: run ./Allrun "
-                 "first")
+        # Not an error: a copy of the tutorial may have its vtkWrite removed (the verification
+        # tests do), and the tutorial's own test checks that its series is there.
+        print(f"render.py: nothing to render: no series {' or '.join(patterns)} in {tutorial} "
+              "(./Allrun not run yet, or its vtkWrite switched off)")
+        return
     out = os.path.join(tutorial, "render", "{case}_{colour}_{index:04d}.png")
     for s in series:
         main([s, "-o", out] + list(defaults) + list(argv))
