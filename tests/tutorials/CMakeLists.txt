@@ -1,4 +1,6 @@
 # Every tutorial shortened (label tutorials); the full runs are the tutorials' own Allrun.
+# Some also check the PNG frames of their render.py (fvpRender): the dependencies include what
+# rendering needs, so a machine that cannot render fails them rather than skipping.
 set(tutorial_path "PATH=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}:$ENV{PATH}")
 
 add_test(NAME tutorial.dem.cylinderCollapse
@@ -13,7 +15,7 @@ set_tests_properties(tutorial.dem.cylinderCollapse PROPERTIES ENVIRONMENT "${tut
 add_test(NAME tutorial.fvp.hydrostaticTank
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}/tutorials/fvp/hydrostaticTank
             END_TIME=0.01
-            results.md hydrostatic.png log.fvpFlow VTK/case.pvd
+            results.md hydrostatic.png log.fvpFlow VTK/case.pvd render/case_pressure_0000.png
             postProcessing/bottom/0/pressureProbes.dat postProcessing/walls/0/wallForces.dat
             postProcessing/fluid/0/fluidStatistics.dat)
 add_test(NAME tutorial.fvp.damBreak
@@ -43,6 +45,7 @@ add_test(NAME tutorial.fvpDem.floatingCylinder
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}/tutorials/fvpDem/floatingCylinder
             DENSITIES=500 END_TIME=0.02
             results.md floatingCylinder.png rho500/log.fvpDemFlow rho500/VTK/rho500.pvd
+            render/rho500_pressure_0000.png
             rho500/postProcessing/body/0/centroid.dat rho500/postProcessing/forces/0/bodyForces.dat
             rho500/postProcessing/level/0/surfaceElevation.dat)
 add_test(NAME tutorial.fvpDem.damBreakCylinders
@@ -50,6 +53,7 @@ add_test(NAME tutorial.fvpDem.damBreakCylinders
             LAYERS=6 SPACING=2e-3 END_TIME=-0.99
             results.md centroid.png snapshots_layers6.png
             layers6-dem/log.fvpDemFlow layers6-nodem/log.fvpDemFlow layers6-dem/VTK/layers6-dem.pvd
+            render/layers6-dem_body_0000.png render/layers6-nodem_body_0000.png
             layers6-dem/postProcessing/centroid/-1/centroid.dat
             layers6-dem/postProcessing/forces/-1/bodyForces.dat)
 set_tests_properties(tutorial.fvpDem.floatingCylinder tutorial.fvpDem.damBreakCylinders
