@@ -1,0 +1,1 @@
+openfvp_add_application(fvpDictionary SOURCES fvpDictionary.cpp LIBS openfvp_appcommon)
