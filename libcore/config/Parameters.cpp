@@ -60,6 +60,38 @@ std::string kindPlaceholder(const ParameterSpec& s) {
 
 } // namespace
 
+namespace {
+thread_local InputErrorCollector* activeCollector = nullptr;
+
+/// Run `read`; with a collector active, an InputError is recorded (and `false` returned)
+/// instead of thrown.
+template <class F> bool collecting(F&& read) {
+    if (!activeCollector) {
+        read();
+        return true;
+    }
+    try {
+        read();
+        return true;
+    } catch (const InputError& e) {
+        activeCollector->add(e);
+        return false;
+    }
+}
+} // namespace
+
+InputErrorCollector::InputErrorCollector() : previous_(activeCollector) {
+    activeCollector = this;
+}
+
+InputErrorCollector::~InputErrorCollector() {
+    activeCollector = previous_;
+}
+
+InputErrorCollector* InputErrorCollector::active() {
+    return activeCollector;
+}
+
 void setModelSchemaLookup(ModelSchemaLookup lookup) {
     lookupInstance() = std::move(lookup);
 }
@@ -319,7 +351,7 @@ void readEntryValue(const ParameterSpec& spec, const Dictionary& d, std::optiona
                           fmt::format("write e.g. {}: {{ myName: {{ type: <{} type> }} }}",
                                       spec.name(), spec.family()));
         for (const auto& k : d.keys())
-            models.push_back(readModel(spec, d.at(k), k));
+            collecting([&] { models.push_back(readModel(spec, d.at(k), k)); });
         break;
     }
 }
@@ -405,6 +437,37 @@ ModelChoice readModel(const ParameterSpec& spec, const Dictionary& d,
 
 } // namespace
 
+/// Read one declared entry of `dict` (its value, nested block or models) into `e`.
+void ParameterValues::readEntry(const ParameterSpec& spec, const Dictionary& dict, Entry& e) {
+    const std::string& name = spec.name();
+    if (dict.has(name)) {
+        e.set = true;
+        readEntryValue(spec, dict.at(name), e.value, e.nested, e.models);
+    } else if (spec.kind() == ParamKind::Dict) {
+        e.nested = std::make_shared<ParameterValues>(
+            readBlock(*spec.subSchema(), dict.optional(name), {}));
+    } else if (spec.kind() == ParamKind::Model) {
+        if (!spec.defaultModelType().empty())
+            e.models.push_back(readModel(spec, dict.optional(name), name));
+        else if (spec.isRequired())
+            throw dict.errorAt(
+                name, fmt::format("missing required entry '{}' ({})", name, spec.docText()),
+                fmt::format("add '{}: {{ type: <name> }}'; list the names "
+                            "with: fvpInfo {}",
+                            name, spec.family()));
+    } else if (spec.kind() == ParamKind::ModelMap) {
+        // absent: no instances
+    } else if (spec.defaultVal()) {
+        e.value = *spec.defaultVal();
+    } else if (spec.isRequired()) {
+        throw dict.errorAt(
+            name, fmt::format("missing required entry '{}' ({})", name, spec.docText()),
+            fmt::format("add '{}: {}'{}", name, kindPlaceholder(spec),
+                        spec.unitText().empty() ? std::string{}
+                                                : " (unit: " + spec.unitText() + ")"));
+    }
+}
+
 ParameterValues ParameterSchema::read(const Dictionary& dict) const {
     return ParameterValues::fromDictionary(*this, dict, {});
 }
@@ -420,50 +483,41 @@ ParameterValues ParameterValues::fromDictionary(const ParameterSchema& schemaIn,
     out.schema_ = schema.get();
     out.dict_ = dict;
 
-    if (!dict.isMap())
-        throw dict.error("expected a block of 'key: value' entries",
-                         "write the entries indented below the key");
+    collecting([&] {
+        if (!dict.isMap())
+            throw dict.error("expected a block of 'key: value' entries",
+                             "write the entries indented below the key");
+    });
 
     const std::vector<std::string> known = schema->names();
     for (const auto& key : dict.keys()) {
         if (ignore.count(key) || schema->find(key))
             continue;
         const std::string where = dict.keyPath().empty() ? dict.file() : "'" + dict.keyPath() + "'";
-        throw dict.errorAt(
-            key, fmt::format("unknown entry '{}' in {}.{}", key, where, didYouMean(key, known)),
-            known.empty() ? std::string("this block takes no entries: remove it")
-                          : fmt::format("remove it or use one of: {}", joinSorted(known)));
+        collecting([&] {
+            throw dict.errorAt(
+                key, fmt::format("unknown entry '{}' in {}.{}", key, where, didYouMean(key, known)),
+                known.empty() ? std::string("this block takes no entries: remove it")
+                              : fmt::format("remove it or use one of: {}", joinSorted(known)));
+        });
     }
 
     for (const auto& spec : schema->specs()) {
         Entry e;
         e.spec = &spec;
         const std::string& name = spec.name();
-        if (dict.has(name)) {
-            e.set = true;
-            readEntryValue(spec, dict.at(name), e.value, e.nested, e.models);
-        } else if (spec.kind() == ParamKind::Dict) {
-            e.nested = std::make_shared<ParameterValues>(
-                readBlock(*spec.subSchema(), dict.optional(name), {}));
-        } else if (spec.kind() == ParamKind::Model) {
-            if (!spec.defaultModelType().empty())
-                e.models.push_back(readModel(spec, dict.optional(name), name));
-            else if (spec.isRequired())
-                throw dict.errorAt(
-                    name, fmt::format("missing required entry '{}' ({})", name, spec.docText()),
-                    fmt::format("add '{}: {{ type: <name> }}'; list the names "
-                                "with: fvpInfo {}",
-                                name, spec.family()));
-        } else if (spec.kind() == ParamKind::ModelMap) {
-            // absent: no instances
-        } else if (spec.defaultVal()) {
-            e.value = *spec.defaultVal();
-        } else if (spec.isRequired()) {
-            throw dict.errorAt(
-                name, fmt::format("missing required entry '{}' ({})", name, spec.docText()),
-                fmt::format("add '{}: {}'{}", name, kindPlaceholder(spec),
-                            spec.unitText().empty() ? std::string{}
-                                                    : " (unit: " + spec.unitText() + ")"));
+        const bool ok = collecting([&] { readEntry(spec, dict, e); });
+        if (!ok) {
+            // Collected: go on with what the entry would be without the faulty input.
+            e = Entry{};
+            e.spec = &spec;
+            if (spec.kind() == ParamKind::Dict) {
+                InputErrorCollector ignored; // the defaults' own complaints are consequences
+                e.nested = std::make_shared<ParameterValues>(
+                    readBlock(*spec.subSchema(), Dictionary(), {}));
+            } else if (spec.defaultVal()) {
+                e.value = *spec.defaultVal();
+            }
         }
         out.order_.push_back(name);
         out.entries_.emplace(name, std::move(e));

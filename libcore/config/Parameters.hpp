@@ -248,12 +248,35 @@ private:
         bool set = false;
     };
     const Entry& entry(const std::string& name, ParamKind kind) const;
+    static void readEntry(const ParameterSpec& spec, const Dictionary& dict, Entry& e);
 
     std::shared_ptr<const ParameterSchema> schemaKeepAlive_;
     const ParameterSchema* schema_ = nullptr;
     std::map<std::string, Entry> entries_;
     std::vector<std::string> order_;
     Dictionary dict_;
+};
+
+/// While one is alive on a thread, ParameterSchema::read does not stop at the first input error:
+/// it records every unknown entry, wrong type, out-of-range value, unknown model and missing
+/// required entry here and reads on, the faulty entry taking its default (or no value: reading
+/// it later throws). checkCase uses it to report all the problems of a case at once; a run
+/// never does (it stops at the first).
+class InputErrorCollector {
+public:
+    InputErrorCollector();
+    ~InputErrorCollector();
+    InputErrorCollector(const InputErrorCollector&) = delete;
+    InputErrorCollector& operator=(const InputErrorCollector&) = delete;
+
+    /// The innermost collector of this thread, or null.
+    static InputErrorCollector* active();
+    void add(const InputError& e) { errors_.push_back(e); }
+    const std::vector<InputError>& errors() const { return errors_; }
+
+private:
+    std::vector<InputError> errors_;
+    InputErrorCollector* previous_;
 };
 
 /// How the parameter layer finds the schema of a model by family and type name. Installed by the

@@ -71,8 +71,10 @@ std::string formatDuration(double s) {
     return fmt::format("{}s", total);
 }
 
-const TimeDir& chooseStart(const std::vector<TimeDir>& times, const Time& time, const Case& c,
-                           const ParameterValues& control) {
+} // namespace
+
+const TimeDir& startDirectory(const std::vector<TimeDir>& times, const Time& time, const Case& c,
+                              const ParameterValues& control) {
     if (times.empty())
         throw InputError(
             fmt::format("no time directory with a state file ({}) in case '{}'", stateFileName,
@@ -102,7 +104,33 @@ const TimeDir& chooseStart(const std::vector<TimeDir>& times, const Time& time, 
     return times.back();
 }
 
-} // namespace
+void checkSolverBlock(const Dictionary& controlDict) {
+    // A solver module's schema documents its property files (fvpInfo solver <name>); its
+    // parameters are read from constant/ and system/, never from a block in controlDict, where
+    // they would be validated and then ignored.
+    if (const Dictionary solverDict = controlDict.optional("solver");
+        solverDict.isMap() && solverDict.has("type")) {
+        const std::string type = solverDict.get<std::string>("type");
+        if (solverDict.has(type))
+            throw solverDict.errorAt(
+                type,
+                fmt::format("the parameters of solver '{}' do not go in system/controlDict.yaml",
+                            type),
+                fmt::format("move them to the solver's property files (fvpInfo solver {} lists "
+                            "them) and write just 'solver: {}'",
+                            type, type));
+    }
+}
+
+void checkEndTime(const Time& time, const ParameterValues& control, const std::string& startName) {
+    if (time.endTime() < time.value())
+        throw control.error("endTime",
+                            fmt::format("endTime {} s is before the start time {} s (time "
+                                        "directory {})",
+                                        time.endTime(), time.value(), startName),
+                            "set endTime after the start time, or start from an earlier time "
+                            "(startFrom: startTime)");
+}
 
 RunResult runCase(const DriverOptions& options, std::ostream& log) {
     const auto wallStart = std::chrono::steady_clock::now();
@@ -121,21 +149,7 @@ RunResult runCase(const DriverOptions& options, std::ostream& log) {
 
     // Plugins first: they may provide the solver and function objects named below.
     loadPlugins(controlDict.optional("libs"), runCase.dir());
-    // A solver module's schema documents its property files (fvpInfo solver <name>); its
-    // parameters are read from constant/ and system/, never from a block in controlDict, where
-    // they would be validated and then ignored.
-    if (const Dictionary solverDict = controlDict.optional("solver");
-        solverDict.isMap() && solverDict.has("type")) {
-        const std::string type = solverDict.get<std::string>("type");
-        if (solverDict.has(type))
-            throw solverDict.errorAt(
-                type,
-                fmt::format("the parameters of solver '{}' do not go in system/controlDict.yaml",
-                            type),
-                fmt::format("move them to the solver's property files (fvpInfo solver {} lists "
-                            "them) and write just 'solver: {}'",
-                            type, type));
-    }
+    checkSolverBlock(controlDict);
     const ParameterValues control = Time::schema().read(controlDict);
     Time time(control);
     Timers timers;
@@ -156,20 +170,14 @@ RunResult runCase(const DriverOptions& options, std::ostream& log) {
 
     // Start state.
     const auto times = listTimeDirectories(runCase.dir(), stateFileName);
-    const TimeDir& start = chooseStart(times, time, runCase, control);
+    const TimeDir& start = startDirectory(times, time, runCase, control);
     const StateReader state = StateReader::read(start.path / stateFileName);
     if (state.has("time.value"))
         time.readState(state);
     else
         time.setStart(start.value, 0);
     log << fmt::format("Starting from time {} ({})\n", start.name, start.path.string());
-    if (time.endTime() < time.value())
-        throw control.error("endTime",
-                            fmt::format("endTime {} s is before the start time {} s (time "
-                                        "directory {})",
-                                        time.endTime(), time.value(), start.name),
-                            "set endTime after the start time, or start from an earlier time "
-                            "(startFrom: startTime)");
+    checkEndTime(time, control, start.name);
 
     RunContext context{runCase, time, timers};
     std::unique_ptr<SolverModule> module =

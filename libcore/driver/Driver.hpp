@@ -9,8 +9,15 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace fvp {
+
+class Case;
+class Dictionary;
+class ParameterValues;
+class Time;
+struct TimeDir;
 
 struct DriverOptions {
     std::filesystem::path caseDir = ".";
@@ -27,6 +34,17 @@ struct RunResult {
     long steps = 0;          ///< steps taken in this run
     std::string lastWritten; ///< name of the last time directory written ("" if none)
 };
+
+// Start-up checks of runCase, shared with checkCase (CaseCheck.hpp).
+
+/// InputError when `solver:` of the controlDict holds the module's parameters (they belong in
+/// its property files, where they are read; here they would be ignored).
+void checkSolverBlock(const Dictionary& controlDict);
+/// The time directory a run starts from (startFrom, startTime); InputError when there is none.
+const TimeDir& startDirectory(const std::vector<TimeDir>& times, const Time& time, const Case& c,
+                              const ParameterValues& control);
+/// InputError when endTime lies before the start time.
+void checkEndTime(const Time& time, const ParameterValues& control, const std::string& startName);
 
 /// Run a case to its endTime (or until a signal). Throws fvp::Error on bad input or failure.
 RunResult runCase(const DriverOptions& options, std::ostream& log);

@@ -8,4 +8,6 @@ double SolverModule::workPerStep() const {
     return static_cast<double>(particles().size());
 }
 
+void SolverModule::checkSetup(CaseProblems&, const std::string&) const {}
+
 } // namespace fvp

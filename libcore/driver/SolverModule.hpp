@@ -11,6 +11,7 @@
 namespace fvp {
 
 class Case;
+class CaseProblems;
 class ParticleSet;
 class StateReader;
 class StateWriter;
@@ -57,6 +58,11 @@ public:
     virtual std::string stepSummary() const { return {}; }
     /// Printed once at start-up: active modules, effective parameters.
     virtual void printSetup(std::ostream&) const {}
+    /// checkCase, after readState(): add every problem of the setup that a run would meet
+    /// only later or never report — overlapping particles or bodies, particles outside the
+    /// domain, bodies in walls, inconsistent time steps. Problems are added, not thrown;
+    /// `stateFile` names the state read ("0/state.fvp") for their locations.
+    virtual void checkSetup(CaseProblems& problems, const std::string& stateFile) const;
     /// Number of work items of one step (particles, bodies) for the throughput line.
     virtual double workPerStep() const;
     virtual const char* workUnit() const { return "particle"; }

@@ -100,6 +100,16 @@ void CoupledSolver::printSetup(std::ostream& os) const {
     os << "\n";
 }
 
+void CoupledSolver::checkSetup(CaseProblems& problems, const std::string& stateFile) const {
+    fluid().checkSetup(problems, stateFile);
+    if (!coupled_)
+        return;
+    coupled_->dem().checkSetup(problems, stateFile, context().time.value());
+    // Without collisions the DEM step is not used.
+    if (coupling_.collisions)
+        coupled_->dem().checkStep(problems, demProperties_, context().time);
+}
+
 double CoupledSolver::workPerStep() const {
     return static_cast<double>(fluid().size());
 }

@@ -51,6 +51,11 @@ void DemSolver::printSetup(std::ostream& os) const {
     os << "\n";
 }
 
+void DemSolver::checkSetup(CaseProblems& problems, const std::string& stateFile) const {
+    demSystem().checkSetup(problems, stateFile, context().time.value());
+    demSystem().checkStep(problems, props_, context().time);
+}
+
 double DemSolver::workPerStep() const {
     // Body DEM steps per driver step at the nominal step: the driver prints body-steps/s.
     const double k =

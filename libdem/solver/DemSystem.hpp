@@ -50,7 +50,9 @@
 #include <vector>
 
 namespace fvp {
+class CaseProblems;
 class StateReader;
+class Time;
 class StateWriter;
 class Timers;
 class SolverModule;
@@ -157,6 +159,13 @@ public:
 
     /// Effective settings, derived coefficients, walls (for the log).
     void printSetup(std::ostream& os) const;
+    /// checkCase (DemSystemChecks.cpp): overlapping bodies and bodies crossing a wall present
+    /// at time t (overlaps above 1e-4 of the smaller diameter).
+    void checkSetup(CaseProblems& problems, const std::string& stateFile, double t) const;
+    /// checkCase: a DEM step longer than the longest step of the run around it (controlDict's
+    /// maxDeltaT, or deltaT with adjustTimeStep: false): the DEM would run at that shorter
+    /// step, not at deltaT. `props` is the parameters read (constant/demProperties.yaml).
+    void checkStep(CaseProblems& problems, const ParameterValues& props, const Time& time) const;
 
 private:
     struct Monitor {

@@ -72,6 +72,10 @@ void FvpSolver::printSetup(std::ostream& os) const {
     os << "\n";
 }
 
+void FvpSolver::checkSetup(CaseProblems& problems, const std::string& stateFile) const {
+    system().checkSetup(problems, stateFile);
+}
+
 double FvpSolver::workPerStep() const {
     return static_cast<double>(system().size());
 }

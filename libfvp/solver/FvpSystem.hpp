@@ -53,6 +53,8 @@
 
 namespace fvp {
 
+class CaseProblems;
+
 class PrescribedMotion;
 class StateReader;
 class StateWriter;
@@ -134,6 +136,9 @@ public:
     Label size() const { return particles_.size(); }
     /// Per-type particle counts, for the start-up print.
     void printSetup(std::ostream& os) const;
+    /// checkCase (FvpSystemChecks.cpp): particles closer than half the spacing, particles
+    /// outside the domain.
+    void checkSetup(CaseProblems& problems, const std::string& stateFile) const;
 
 private:
     struct Fields; // resolved references to the particle fields

@@ -18,7 +18,7 @@ set_target_properties(noRegistration duplicateModel PROPERTIES
 
 # Everything the cases run; built by default, so `cmake --build` before ctest is enough.
 add_custom_target(badInputDeps ALL)
-add_dependencies(badInputDeps fvpRun fvpInfo testSolverModule makeTestState noRegistration
+add_dependencies(badInputDeps fvpRun fvpInfo fvpDictionary checkCase testSolverModule makeTestState noRegistration
     duplicateModel)
 
 find_program(BASH_PROGRAM bash REQUIRED)

@@ -1,7 +1,7 @@
 # Collapse of a water column released at t = 0 (the gate removed at once).
 solver: fvpFlow
 startFrom: latestTime
-endTime: @END@
+endTime: 0.25                # Allrun sets it: fvpDictionary system/controlDict.yaml endTime --set <t>
 deltaT: 1.0e-4
 maxDeltaT: 1.0e-4
 writeControl: adjustableRunTime

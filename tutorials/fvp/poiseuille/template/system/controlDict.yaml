@@ -1,7 +1,7 @@
 # Start-up of plane Poiseuille flow: water at rest between no-slip plates, driven by a body force.
 solver: fvpFlow
 startFrom: latestTime
-endTime: @END@
+endTime: 1.0                # Allrun sets it: fvpDictionary system/controlDict.yaml endTime --set <t>
 deltaT: 1.0e-4
 maxDeltaT: 1.0e-4
 writeControl: adjustableRunTime

@@ -1,7 +1,7 @@
 # Free oscillation of the first standing-wave mode, released from rest at t = 0.
 solver: fvpFlow
 startFrom: latestTime
-endTime: @END@
+endTime: 1.8                # Allrun sets it: fvpDictionary system/controlDict.yaml endTime --set <t>
 deltaT: 1.0e-4
 maxDeltaT: 1.0e-4
 writeControl: adjustableRunTime

@@ -1,7 +1,7 @@
 # Water dam break with @LAYERS@ cylinder layers, collisions @COLLISIONS@ (DEM on/off).
 solver: fvpDemFlow
 startFrom: latestTime
-endTime: @END@
+endTime: 1.0                # Allrun sets it: fvpDictionary system/controlDict.yaml endTime --set <t>
 deltaT: 1.0e-4             # the paper's FVP step (CFL-limited, METHOD §6.2)
 maxDeltaT: 1.0e-4
 writeControl: adjustableRunTime

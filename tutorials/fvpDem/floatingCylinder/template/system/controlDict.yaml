@@ -1,7 +1,7 @@
 # A cylinder of density @RHO@ kg/m^3 released at rest in still water (METHOD §13.3 item 4).
 solver: fvpDemFlow
 startFrom: latestTime
-endTime: @END@
+endTime: 1.5                # Allrun sets it: fvpDictionary system/controlDict.yaml endTime --set <t>
 deltaT: 2.0e-4
 maxDeltaT: 2.0e-4
 writeControl: adjustableRunTime

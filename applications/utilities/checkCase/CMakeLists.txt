@@ -1,0 +1,1 @@
+openfvp_add_application(checkCase SOURCES checkCase.cpp LIBS openfvp_appcommon)

@@ -1,0 +1,5 @@
+kick: 0.02
+courant: 0.2
+spacing: 0.01
+restitution: 1.5
+kik: 1
