@@ -48,6 +48,10 @@ int solverMain(int argc, char** argv, const std::string& application,
     options.requiredSolver = requiredSolver;
     std::string caseDir = ".";
     app.add_option("-c,--case", caseDir, "case directory")->capture_default_str();
+    app.add_option("--max-steps", options.maxSteps,
+                   "stop after this many steps, writing the current time as SIGTERM does "
+                   "(0: run to endTime); a restart from it continues bitwise")
+        ->check(CLI::NonNegativeNumber);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

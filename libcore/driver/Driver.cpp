@@ -102,6 +102,49 @@ const TimeDir& chooseStart(const std::vector<TimeDir>& times, const Time& time, 
     return times.back();
 }
 
+struct TimeInfo {
+    std::string application;
+    std::string name;
+    double value;
+    long index;
+    double deltaT;
+};
+
+/// The content of a time directory: the state file and a human-readable time.yaml.
+void fillTimeDirectory(const fs::path& dir, const StateWriter& state, const TimeInfo& info) {
+    state.write(dir / stateFileName);
+    std::ofstream out(dir / "time.yaml");
+    out << fmt::format("# written by {}; the state itself is in {}\nvalue: {:.17g}\n"
+                       "name: \"{}\"\nindex: {}\ndeltaT: {:.17g}\n",
+                       info.application, stateFileName, info.value, info.name, info.index,
+                       info.deltaT);
+    if (!out.flush())
+        throw IoError("cannot write time.yaml", (dir / "time.yaml").string(),
+                      "check the free space and the permissions of the case directory");
+}
+
+/// The state at the start of the step being taken: what a failed step falls back to.
+struct LastGood {
+    StateWriter state;
+    TimeInfo info;
+};
+
+/// Write the last good state of a failed run to <case>/crash/<name>/ (a free name: an earlier
+/// crash directory is never replaced) with the error in error.txt; returns the path relative
+/// to the case.
+std::string writeLastGood(const Case& c, LastGood& lastGood, const Error& failure) {
+    const fs::path crashDir = c.dir() / lastGoodDirectory;
+    std::string name = lastGood.info.name;
+    for (int k = 2; fs::exists(crashDir / name); ++k)
+        name = fmt::format("{}-{}", lastGood.info.name, k);
+    writeTimeDirectoryAtomically(crashDir, name, [&](const fs::path& dir) {
+        fillTimeDirectory(dir, lastGood.state, lastGood.info);
+        std::ofstream err(dir / "error.txt");
+        err << lastGood.info.application << ": " << failure.paragraph() << "\n";
+    });
+    return (fs::path(lastGoodDirectory) / name).string();
+}
+
 } // namespace
 
 RunResult runCase(const DriverOptions& options, std::ostream& log) {
@@ -194,22 +237,24 @@ RunResult runCase(const DriverOptions& options, std::ostream& log) {
     RunResult result;
     std::string lastWrittenName = start.name;
     double lastWrittenValue = start.value;
+    // The name of time t: more digits when the default precision would repeat the last name.
+    auto uniqueTimeName = [&](double t) {
+        int precision = time.precision();
+        std::string name = timeName(t, precision);
+        while (name == lastWrittenName && t != lastWrittenValue && precision < 17)
+            name = timeName(t, ++precision);
+        return name;
+    };
     auto writeNow = [&] {
         auto t = timers.scope("write");
-        int precision = time.precision();
-        std::string name = timeName(time.value(), precision);
-        while (name == lastWrittenName && time.value() != lastWrittenValue && precision < 17)
-            name = timeName(time.value(), ++precision);
+        const std::string name = uniqueTimeName(time.value());
+        StateWriter w;
+        time.writeState(w);
+        module->writeState(w);
         writeTimeDirectoryAtomically(runCase.dir(), name, [&](const fs::path& dir) {
-            StateWriter w;
-            time.writeState(w);
-            module->writeState(w);
-            w.write(dir / stateFileName);
-            std::ofstream info(dir / "time.yaml");
-            info << fmt::format("# written by {}; the state itself is in {}\nvalue: {:.17g}\n"
-                                "name: \"{}\"\nindex: {}\ndeltaT: {:.17g}\n",
-                                options.application, stateFileName, time.value(), name,
-                                time.timeIndex(), time.deltaT());
+            fillTimeDirectory(
+                dir, w,
+                TimeInfo{options.application, name, time.value(), time.timeIndex(), time.deltaT()});
         });
         lastWrittenName = name;
         lastWrittenValue = time.value();
@@ -225,15 +270,49 @@ RunResult runCase(const DriverOptions& options, std::ostream& log) {
     double work = 0.0;
     SignalGuard signals;
 
+    // Hidden leftovers of writes or purges that a kill interrupted (never listed as times).
+    removeTimeDirectoryLeftovers(runCase.dir());
+    removeTimeDirectoryLeftovers(runCase.dir() / lastGoodDirectory);
+
+    LastGood lastGood;
     log << fmt::format("\nStarting time loop (endTime {} s)\n", time.endTime());
     while (time.running()) {
+        {
+            auto t = timers.scope("lastGood");
+            lastGood.state = StateWriter();
+            time.writeState(lastGood.state);
+            module->writeState(lastGood.state);
+            lastGood.info =
+                TimeInfo{options.application, {}, time.value(), time.timeIndex(), time.deltaT()};
+        }
         std::vector<double> targets;
         for (const auto& f : functions)
             targets.push_back(f->nextTargetTime(time.value()));
         const double dt = time.nextDeltaT(module->maxDeltaT(), targets);
-        {
+        try {
             auto t = timers.scope("solve");
             module->solve(time.value(), dt);
+        } catch (NumericalError& e) {
+            try {
+                lastGood.info.name = uniqueTimeName(lastGood.info.value);
+                const std::string where = writeLastGood(runCase, lastGood, e);
+                const std::string saved =
+                    fmt::format("the last good state (step {}, time {:.9g} s) is in {}/; ",
+                                lastGood.info.index, lastGood.info.value, where);
+                e.setNote(saved +
+                          (lastGood.info.value == lastWrittenValue
+                               ? fmt::format("it equals time directory {}/, from which "
+                                             "startFrom: latestTime restarts",
+                                             lastWrittenName)
+                               : fmt::format("the last time directory written is {}/. To "
+                                             "continue from the last good state once the cause "
+                                             "is fixed, copy it into the case: cp -r {} {}",
+                                             lastWrittenName, where, lastGood.info.name)));
+            } catch (const Error& io) {
+                e.setNote("the last good state could not be written: " + io.paragraph());
+            }
+            log << std::flush;
+            throw;
         }
         time.advance(dt);
         ++result.steps;
@@ -271,6 +350,17 @@ RunResult runCase(const DriverOptions& options, std::ostream& log) {
             }
         }
 
+        if (options.maxSteps > 0 && result.steps >= options.maxSteps && time.running()) {
+            result.stoppedByMaxSteps = true;
+            if (lastWrittenValue != time.value())
+                writeNow();
+            if (tty)
+                log << "\n";
+            log << fmt::format("\nStopped after {} steps (--max-steps) at time {} s: state "
+                               "written to {}/.\n",
+                               result.steps, time.timeName(), lastWrittenName);
+            break;
+        }
         if (stopSignal != 0) {
             result.signal = stopSignal;
             if (lastWrittenValue != time.value())
@@ -286,7 +376,7 @@ RunResult runCase(const DriverOptions& options, std::ostream& log) {
     }
     if (tty)
         log << "\n";
-    if (result.signal == 0) {
+    if (result.signal == 0 && !result.stoppedByMaxSteps) {
         result.completed = true;
         if (time.writeAtEnd() && lastWrittenValue != time.value())
             writeNow();

@@ -18,17 +18,30 @@ struct DriverOptions {
     std::string requiredSolver;
     /// Application name for the banner and messages.
     std::string application = "fvpRun";
+    /// When > 0, stop after this many steps as a SIGTERM would: write the current time and
+    /// return (a run to a mid time whose restart continues bitwise, since the step sequence is
+    /// not shortened to land on an end time).
+    long maxSteps = 0;
 };
 
 struct RunResult {
-    bool completed = false;  ///< reached endTime
-    int signal = 0;          ///< SIGINT/SIGTERM that stopped the run, or 0
-    double time = 0.0;       ///< time reached
-    long steps = 0;          ///< steps taken in this run
-    std::string lastWritten; ///< name of the last time directory written ("" if none)
+    bool completed = false;         ///< reached endTime
+    int signal = 0;                 ///< SIGINT/SIGTERM that stopped the run, or 0
+    bool stoppedByMaxSteps = false; ///< DriverOptions::maxSteps reached before endTime
+    double time = 0.0;              ///< time reached
+    long steps = 0;                 ///< steps taken in this run
+    std::string lastWritten;        ///< name of the last time directory written ("" if none)
 };
 
 /// Run a case to its endTime (or until a signal). Throws fvp::Error on bad input or failure.
+/// A NumericalError of a step is rethrown after the state at the start of that step (the last
+/// good state) has been written to <case>/crash/<time>/ (lastGoodDirectory), with a note that
+/// says where; no time directory is written or changed then.
 RunResult runCase(const DriverOptions& options, std::ostream& log);
+
+/// Directory, relative to the case, that holds the last good states of failed runs. Its
+/// sub-directories are named like time directories but are never listed as times: a restart
+/// does not start from them unless the user copies one into the case.
+inline constexpr const char* lastGoodDirectory = "crash";
 
 } // namespace fvp

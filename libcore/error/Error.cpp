@@ -25,6 +25,8 @@ std::string Error::paragraph() const {
         text += fmt::format("\n  where: {}", where_);
     if (!hint_.empty())
         text += fmt::format("\n  fix:   {}", hint_);
+    if (!note_.empty())
+        text += fmt::format("\n  note:  {}", note_);
     return text;
 }
 
@@ -48,6 +50,7 @@ NumericalError::NumericalError(std::string what, std::string entity, long step, 
     : Error(
           std::move(what),
           fmt::format("{}{}step {}, time {:.9g} s", entity, entity.empty() ? "" : ", ", step, time),
-          std::move(hint)) {}
+          std::move(hint)),
+      entity_(std::move(entity)), step_(step), time_(time) {}
 
 } // namespace fvp

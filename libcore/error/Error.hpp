@@ -19,8 +19,13 @@ public:
     const std::string& where() const { return where_; }
     const std::string& hint() const { return hint_; }
 
-    /// "what" + "where" + "how to fix" as printed by the mains.
+    /// "what" + "where" + "how to fix" (+ the note, if any) as printed by the mains.
     std::string paragraph() const;
+
+    /// A consequence the reader should know, printed after the fix (e.g. where the driver saved
+    /// the last good state of a run that failed).
+    const std::string& note() const { return note_; }
+    void setNote(std::string note) { note_ = std::move(note); }
 
     /// Short category printed first ("Input error", "Numerical error", ...).
     virtual const char* category() const { return "Error"; }
@@ -32,6 +37,7 @@ private:
     std::string message_;
     std::string where_;
     std::string hint_;
+    std::string note_;
 };
 
 /// Source location inside a dictionary file.
@@ -64,6 +70,15 @@ public:
                    std::string hint = {});
     const char* category() const override { return "Numerical error"; }
     int exitCode() const override { return 3; }
+
+    const std::string& entity() const { return entity_; } ///< the particle, body or solver
+    long step() const { return step_; }
+    double time() const { return time_; } ///< s
+
+private:
+    std::string entity_;
+    long step_;
+    double time_;
 };
 
 /// A file could not be read or written, or is corrupt.

@@ -198,6 +198,32 @@ void writeTimeDirectoryAtomically(const fs::path& caseDir, const std::string& na
     removeAllQuietly(old);
 }
 
+void removeTimeDirectoryLeftovers(const fs::path& caseDir) {
+    std::error_code ec;
+    if (!fs::is_directory(caseDir, ec))
+        return;
+    std::vector<fs::path> stale;
+    for (fs::directory_iterator it(caseDir, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (name.size() < 2 || name.front() != '.')
+            continue;
+        for (const std::string suffix : {".writing", ".old", ".purging"}) {
+            if (name.size() <= suffix.size() + 1 ||
+                name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+                continue;
+            const std::string time = name.substr(1, name.size() - 1 - suffix.size());
+            double value = 0;
+            const auto [ptr, err] = std::from_chars(time.data(), time.data() + time.size(), value);
+            if (err == std::errc{} && ptr == time.data() + time.size())
+                stale.push_back(it->path());
+        }
+    }
+    if (ec)
+        throwFs("cannot list case directory", caseDir, ec, "check the directory permissions");
+    for (const fs::path& p : stale)
+        removeAll(p);
+}
+
 void purgeTimeDirectories(const fs::path& caseDir, std::size_t keep,
                           const std::vector<std::string>& protectNames,
                           const std::string& stateFileName) {

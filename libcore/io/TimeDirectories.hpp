@@ -48,4 +48,10 @@ void purgeTimeDirectories(const std::filesystem::path& caseDir, std::size_t keep
                           const std::vector<std::string>& protectNames = {},
                           const std::string& stateFileName = "state.fvp");
 
+/// Remove the hidden leftovers of interrupted writes and purges in caseDir: directories named
+/// ".<time>.writing", ".<time>.old" or ".<time>.purging" whose <time> parses as a number (a kill
+/// at the wrong moment leaves them; they are never listed as times). A missing caseDir is not
+/// an error.
+void removeTimeDirectoryLeftovers(const std::filesystem::path& caseDir);
+
 } // namespace fvp

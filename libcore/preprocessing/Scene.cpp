@@ -159,6 +159,7 @@ long SceneGenerator::wholeCells(double from, double to, double dl, const std::st
                                 toName, fromName, length, dl),
                     fmt::format("make {} larger than {} = {:.6g} m by a whole number of spacings",
                                 toName, fromName, from));
+    checkParticleCount(cells, key);
     const double whole = std::round(cells);
     if (std::abs(cells - whole) > tolerance) {
         const double below = std::floor(cells), excess = cells - below;
@@ -172,6 +173,15 @@ long SceneGenerator::wholeCells(double from, double to, double dl, const std::st
                                 from + (below + 1) * dl));
     }
     return static_cast<long>(whole);
+}
+
+void SceneGenerator::checkParticleCount(double count, const std::string& key) const {
+    if (count > maxGeneratorParticles)
+        throw error(key,
+                    fmt::format("generator '{}' ({}) would make {:.3g} particles, more than the "
+                                "{:.0e} one generator may make",
+                                name_, choice_.type, count, maxGeneratorParticles),
+                    "check the spacing and the geometry (both in m; spacing: 1.0e-3 is 1 mm)");
 }
 
 std::int32_t SceneGenerator::addGroup(Scene& scene, const std::string& group) const {

@@ -70,6 +70,9 @@ std::pair<long, long> firstParticleOverlap(const std::vector<ParticleSpec>& part
                                            double minDistance);
 
 /// A generator adds bodies and/or particles to the scene.
+/// The most particles one generator may make (10^8, several GB of state).
+inline constexpr double maxGeneratorParticles = 1e8;
+
 class SceneGenerator {
 public:
     static std::string familyName() { return "particleGenerator"; }
@@ -109,6 +112,11 @@ protected:
     /// ends in messages ("min.x", "max.x").
     long wholeCells(double from, double to, double dl, const std::string& key,
                     const std::string& fromName, const std::string& toName) const;
+
+    /// InputError at coefficient `key` when a generator would make more than
+    /// maxGeneratorParticles particles (before it tries to: a spacing in the wrong unit would
+    /// otherwise exhaust the memory).
+    void checkParticleCount(double count, const std::string& key) const;
 
 private:
     std::string name_;

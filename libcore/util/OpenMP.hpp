@@ -8,14 +8,37 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdlib>
 
 namespace fvp {
 
 /// Loops shorter than this run on one thread.
-inline constexpr long parallelLoopThreshold = 4096;
+inline constexpr long defaultParallelLoopThreshold = 4096;
+
+/// The environment variable OPENFVP_PARALLEL_THRESHOLD (a positive integer), or 0 when it is
+/// not set (or not a positive integer). When set it replaces every loop threshold, this one and
+/// the DEM's search.parallelThreshold, so that a thread-determinism test of a small case takes
+/// every parallel path (OPENFVP_PARALLEL_THRESHOLD=1). Read once.
+inline long parallelThresholdOverride() {
+    static const long value = [] {
+        const char* s = std::getenv("OPENFVP_PARALLEL_THRESHOLD");
+        if (s == nullptr || *s == '\0')
+            return 0L;
+        char* end = nullptr;
+        const long v = std::strtol(s, &end, 10);
+        return (*end == '\0' && v > 0) ? v : 0L;
+    }();
+    return value;
+}
+
+/// The threshold in effect for libcore's and libfvp's particle loops.
+inline long parallelLoopThreshold() {
+    const long o = parallelThresholdOverride();
+    return o > 0 ? o : defaultParallelLoopThreshold;
+}
 
 inline bool useThreads(long iterations) {
-    return iterations >= parallelLoopThreshold;
+    return iterations >= parallelLoopThreshold();
 }
 
 } // namespace fvp

@@ -40,6 +40,18 @@ void CoupledSolver::readState(const StateReader& state) {
     // Only a scene with bodies needs the DEM's dictionary.
     demProperties_ = dem::DemSystem::schema().read(context().runCase.dictionary(
         "constant/demProperties.yaml", "the bodies' material, contact law and walls"));
+    // The DEM sub-cycles inside a fluid step; its nominal step sets the contact stiffness, so a
+    // DEM step longer than the fluid's would silently give a softer contact than asked for.
+    const double dtDem = demProperties_.real("deltaT");
+    if (coupling_.collisions && dtDem > time.maxDeltaT())
+        throw demProperties_.error(
+            "deltaT",
+            fmt::format("the DEM step deltaT {:g} s is larger than the fluid step maxDeltaT "
+                        "{:g} s of system/controlDict.yaml",
+                        dtDem, time.maxDeltaT()),
+            fmt::format("the DEM sub-cycles within each fluid step: set deltaT <= {:g} s (the "
+                        "paper: 1e-6 s), or raise maxDeltaT",
+                        time.maxDeltaT()));
     coupled_ = std::make_unique<CoupledSystem>(coupling_, fvp_, std::move(fluid), demProperties_,
                                                dem::readBodies(state), time.maxDeltaT(),
                                                &context().timers);

@@ -283,7 +283,8 @@ void CoupledSystem::moveBodies(double t, double dt, long stepIndex) {
             bf.position[bi] += dt * bf.velocity[bi];
             bf.angle[bi] += dt * bf.angularVelocity[bi];
         }
-        dem_->observe(t + dt); // arrival monitors see the bodies once per fluid step
+        dem_->checkBodies(stepIndex, t + dt); // the DEM's own check runs only in advance()
+        dem_->observe(t + dt);                // arrival monitors see the bodies once per fluid step
     }
     BodyForceFields& forces = *forces_;
     for (Label b = 0; b < bodyCount(); ++b) {

@@ -3,6 +3,7 @@
 #include "libcore/driver/SolverModule.hpp"
 #include "libcore/error/Error.hpp"
 #include "libcore/io/StateFile.hpp"
+#include "libcore/util/OpenMP.hpp"
 #include "libcore/util/Strings.hpp"
 #include "libcore/util/Timers.hpp"
 
@@ -126,7 +127,9 @@ void DemSystem::Candidates::clear() {
 DemSystem::DemSystem(const ParameterValues& props, ParticleSet bodies, Timers* timers)
     : dtDem_(props.real("deltaT")), maxSubSteps_(static_cast<long>(props.integer("maxSubSteps"))),
       gravity_(props.vector("gravity")), skinFraction_(props.dict("search").real("skin")),
-      parallelThreshold_(props.dict("search").integer("parallelThreshold")),
+      parallelThreshold_(parallelThresholdOverride() > 0
+                             ? static_cast<Label>(parallelThresholdOverride())
+                             : props.dict("search").integer("parallelThreshold")),
       domainMin_(Vector::Constant(-great)), domainMax_(Vector::Constant(great)),
       massModel_(props.dict("bodies")), timers_(timers), bodies_(std::move(bodies)),
       f_(BodyFields::add(bodies_)) {
@@ -180,6 +183,7 @@ DemSystem::DemSystem(const ParameterValues& props, ParticleSet bodies, Timers* t
         w.start = choice.wrapper->vector("start");
         w.end = choice.wrapper->vector("end");
         w.motion = PrescribedMotion::Factory::instance().create(choice);
+        wallLocations_.push_back(choice.dict.location());
         if (choice.wrapper->isSet("contact"))
             w.ownLaw =
                 std::make_unique<ContactLaw>(choice.wrapper->dict("contact"), minMass, dtDem_);
@@ -259,6 +263,31 @@ void DemSystem::checkBodies(const ParticleSet& bodies) const {
     }
 }
 
+void DemSystem::checkBodiesAgainstWalls(double t) const {
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+        const Wall& wall = walls_[w];
+        if (!wall.motion->present(t))
+            continue;
+        const Vector a = wall.startAt(t), b = wall.endAt(t);
+        for (std::size_t i = 0; i < f_.position.size(); ++i) {
+            const Vector& x = f_.position[i];
+            const double d = (closestPointOnSegment(a, b, x) - x).norm();
+            // Touching (d = R) and the small overlaps of a perturbed scene are fine; a wall
+            // through the inner half of a body is a mistake in the geometry.
+            if (d < 0.5 * radius_[i])
+                throw InputError(
+                    fmt::format("body {} (bodyId {}) at ({:g}, {:g}) m with diameter {:g} m lies "
+                                "across wall '{}' from ({:g}, {:g}) to ({:g}, {:g}) m: the wall "
+                                "passes {:.3g} m from its centre at t = {:g} s",
+                                i, f_.bodyId[i], x.x(), x.y(), f_.diameter[i], wall.name, a.x(),
+                                a.y(), b.x(), b.y(), d, t),
+                    wallLocations_[w],
+                    "move the wall or the bodies (particleGenDict.yaml) so that every body is "
+                    "on one side of it");
+        }
+    }
+}
+
 Label DemSystem::wallIndex(const std::string& name) const {
     for (std::size_t w = 0; w < walls_.size(); ++w)
         if (walls_[w].name == name)
@@ -327,8 +356,11 @@ void DemSystem::readState(const StateReader& state) {
         for (std::size_t k = 0; k < names.size(); ++k)
             savedArrivals_[names[k]] = ArrivalRecord{true, times[k], ids[k]};
     }
-    if (!state.has("dem.contacts.pairs.bodyId"))
+    if (!state.has("dem.contacts.pairs.bodyId")) {
+        // A state without contact history is a start (0/ of particleGen): check the scene.
+        checkBodiesAgainstWalls(state.has("time.value") ? state.getReal("time.value") : 0.0);
         return;
+    }
 
     auto indexOf = [&](std::int64_t id) -> std::int32_t {
         auto it = indexOfId_.find(id);
@@ -673,33 +705,46 @@ void DemSystem::integrate(double t, double h, long step) {
         f_.angularVelocity[i] += h * invInertia_[i] * f_.torque[i];
         f_.position[i] += h * f_.velocity[i];
         f_.angle[i] += h * f_.angularVelocity[i];
-        const Vector& x = f_.position[i];
-        const bool finite =
-            std::isfinite(x.x()) && std::isfinite(x.y()) && std::isfinite(f_.velocity[i].x()) &&
-            std::isfinite(f_.velocity[i].y()) && std::isfinite(f_.angularVelocity[i]);
-        const bool inside =
-            (x.array() >= domainMin_.array()).all() && (x.array() <= domainMax_.array()).all();
-        if (!finite || !inside)
+        if (!bodyIsGood(i))
             bad_[i] = 1;
-        return (x - positionAtBuild_[i]).squaredNorm();
+        return (f_.position[i] - positionAtBuild_[i]).squaredNorm();
     });
     const auto badIt = std::find(bad_.begin(), bad_.end(), std::uint8_t{1});
-    if (badIt != bad_.end()) {
-        const auto firstBad = static_cast<Label>(badIt - bad_.begin());
-        const auto i = static_cast<std::size_t>(firstBad);
-        const Vector& x = f_.position[i];
-        const bool finite =
-            std::isfinite(x.x()) && std::isfinite(x.y()) && std::isfinite(f_.velocity[i].x()) &&
-            std::isfinite(f_.velocity[i].y()) && std::isfinite(f_.angularVelocity[i]);
-        badBody(firstBad,
-                finite ? fmt::format("left the domain [{:g}, {:g}] x [{:g}, {:g}] m: it is at "
-                                     "({:g}, {:g}) m with velocity ({:g}, {:g}) m/s",
-                                     domainMin_.x(), domainMax_.x(), domainMin_.y(), domainMax_.y(),
-                                     x.x(), x.y(), f_.velocity[i].x(), f_.velocity[i].y())
-                       : "has a non-finite position, velocity or angular velocity",
-                step, t + h);
-    }
+    if (badIt != bad_.end())
+        reportBadBody(static_cast<Label>(badIt - bad_.begin()), step, t + h);
     maxDisplacement_ = std::sqrt(maxDisp2);
+}
+
+bool DemSystem::bodyIsGood(std::size_t i) const {
+    const Vector& x = f_.position[i];
+    return bodyIsFinite(i) && (x.array() >= domainMin_.array()).all() &&
+           (x.array() <= domainMax_.array()).all();
+}
+
+bool DemSystem::bodyIsFinite(std::size_t i) const {
+    const Vector& x = f_.position[i];
+    return std::isfinite(x.x()) && std::isfinite(x.y()) && std::isfinite(f_.velocity[i].x()) &&
+           std::isfinite(f_.velocity[i].y()) && std::isfinite(f_.angle[i]) &&
+           std::isfinite(f_.angularVelocity[i]);
+}
+
+void DemSystem::reportBadBody(Label b, long step, double t) const {
+    const auto i = static_cast<std::size_t>(b);
+    const Vector& x = f_.position[i];
+    badBody(b,
+            bodyIsFinite(i)
+                ? fmt::format("left the domain [{:g}, {:g}] x [{:g}, {:g}] m: it is at "
+                              "({:g}, {:g}) m with velocity ({:g}, {:g}) m/s",
+                              domainMin_.x(), domainMax_.x(), domainMin_.y(), domainMax_.y(), x.x(),
+                              x.y(), f_.velocity[i].x(), f_.velocity[i].y())
+                : "has a non-finite position, angle, velocity or angular velocity",
+            step, t);
+}
+
+void DemSystem::checkBodies(long step, double t) const {
+    for (std::size_t i = 0; i < f_.position.size(); ++i)
+        if (!bodyIsGood(i))
+            reportBadBody(static_cast<Label>(i), step, t);
 }
 
 void DemSystem::badBody(Label b, const std::string& what, long step, double t) const {

@@ -117,6 +117,9 @@ public:
     /// Bodies moved by someone else (the coupling without collisions): evaluate the arrival
     /// monitors at time t, with the walls where they are then. No contact forces.
     void observe(double t);
+    /// Bodies moved by someone else: NumericalError naming the first body that is not finite
+    /// or has left the domain, with the driver's step and the time t.
+    void checkBodies(long step, double t) const;
     /// Replace the inertia of body i (kg m) by the coupling's convention (METHOD §9 item 3).
     void setInertia(Label i, double inertia);
 
@@ -181,6 +184,9 @@ private:
     };
 
     void checkBodies(const ParticleSet& bodies) const;
+    /// InputError for a body that a wall present at time t cuts through (its centre closer to
+    /// the wall than half its radius).
+    void checkBodiesAgainstWalls(double t) const;
     void rebuild(double t);
     void mergeHistory(Candidates& fresh, const Candidates& old) const;
     double pairForces();
@@ -190,6 +196,9 @@ private:
     void evaluateMonitors(double t);
     void updateWalls(double t);
     [[noreturn]] void badBody(Label i, const std::string& what, long step, double t) const;
+    bool bodyIsFinite(std::size_t i) const;
+    bool bodyIsGood(std::size_t i) const; ///< finite and inside the domain
+    [[noreturn]] void reportBadBody(Label i, long step, double t) const;
 
     // Settings.
     double dtDem_; ///< s
@@ -213,7 +222,8 @@ private:
     // Contact laws (owned) and walls.
     std::unique_ptr<ContactLaw> law_;
     std::vector<Wall> walls_;
-    std::vector<const ContactLaw*> wallLaw_; ///< borrowed: law_ or the wall's own
+    std::vector<const ContactLaw*> wallLaw_;   ///< borrowed: law_ or the wall's own
+    std::vector<InputLocation> wallLocations_; ///< the walls' blocks in demProperties
     struct WallState {
         Vector a, b, u;
         bool present;

@@ -74,6 +74,7 @@ void FluidBlock::generate(Scene& scene) const {
     const double dl = spacing(scene);
     const long nx = wholeCells(min_.x(), max_.x(), dl, "max", "min.x", "max.x");
     const long ny = wholeCells(min_.y(), max_.y(), dl, "max", "min.y", "max.y");
+    checkParticleCount(static_cast<double>(nx) * static_cast<double>(ny), "max");
     if (!hasSurface_) {
         scene.particles.reserve(scene.particles.size() + static_cast<std::size_t>(nx * ny));
         for (long j = 0; j < ny; ++j)

@@ -247,7 +247,9 @@ FvpSettings FvpSettings::fromValues(ParameterValues properties, ParameterValues 
         s.domainMin = properties.dict("domain").vector("min");
         s.domainMax = properties.dict("domain").vector("max");
         if (!(s.domainMin.array() < s.domainMax.array()).all())
-            throw properties.dict("domain").error("max", "the domain's max is not above its min");
+            throw properties.dict("domain").error(
+                "max", "the domain's max is not above its min",
+                "give the lower left corner as min and the upper right one as max");
     }
     if (properties.isSet("periodic")) {
         const auto& flags = properties.words("periodic");

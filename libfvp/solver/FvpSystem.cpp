@@ -587,7 +587,7 @@ void FvpSystem::solvePressure(double dt, double t, long stepIndex, long correcto
     report_.pressureIterations.push_back(r.iterations);
     report_.pressureResiduals.push_back(r.residual);
     if (!r.converged || !std::isfinite(r.residual))
-        throw solverError("pressure", r, t, stepIndex, corrector);
+        throw solverError("pressure", r, t + dt, stepIndex, corrector); // the step's end
     for (std::size_t i = 0; i < n; ++i) {
         f_->pressureGuess[i] = 0.0;
         f_->pressure[i] = 0.0;
@@ -666,7 +666,7 @@ void FvpSystem::solveVelocity(double dt, double t, long stepIndex) {
         report_.viscousIterations += r.iterations;
         report_.viscousResidual = std::max(report_.viscousResidual, r.residual);
         if (!r.converged || !std::isfinite(r.residual))
-            throw solverError("viscous", r, t, stepIndex,
+            throw solverError("viscous", r, t + dt, stepIndex,
                               static_cast<long>(report_.pressureIterations.size()) - 1);
         for (int k = 0; k < m; ++k)
             uStar_[at(velocityMap_.particle(k))][d] = sol_[k];

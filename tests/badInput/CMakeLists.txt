@@ -18,8 +18,11 @@ set_target_properties(noRegistration duplicateModel PROPERTIES
 
 # Everything the cases run; built by default, so `cmake --build` before ctest is enough.
 add_custom_target(badInputDeps ALL)
-add_dependencies(badInputDeps fvpRun fvpInfo testSolverModule makeTestState noRegistration
-    duplicateModel)
+add_dependencies(badInputDeps fvpRun fvpInfo particleGen fvpFlow demFlow fvpDemFlow
+    testSolverModule makeTestState noRegistration duplicateModel)
+if(OPENFVP_WITH_VTK)
+    add_dependencies(badInputDeps fvpToVTK)
+endif()
 
 find_program(BASH_PROGRAM bash REQUIRED)
 set(runner ${CMAKE_CURRENT_SOURCE_DIR}/runBadInput.sh)
@@ -37,7 +40,7 @@ foreach(dir ${case_dirs})
         LABELS badInput
         TIMEOUT 20
         REQUIRED_FILES "$<TARGET_FILE:fvpRun>;$<TARGET_FILE:fvpInfo>;$<TARGET_FILE:makeTestState>;$<TARGET_FILE:testSolverModule>;$<TARGET_FILE:noRegistration>;$<TARGET_FILE:duplicateModel>")
-    # Cases that use the vtkWrite function object need the VTK build.
+    # Cases that use the vtkWrite function object or fvpToVTK need the VTK build.
     if(EXISTS ${dir}/needsVtk AND NOT OPENFVP_WITH_VTK)
         set_tests_properties(badInput.${name} PROPERTIES DISABLED TRUE)
     endif()

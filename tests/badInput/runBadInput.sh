@@ -11,7 +11,8 @@
 # Blank lines and lines starting with '#' are ignored.
 #
 # The case is copied to a temporary directory (the copy is the working directory of the app).
-# Control files (expected, nostate, corruptstate, truncatedstate, needsVtk, outside/) are not
+# Control files (expected, particleGenFirst, nostate, corruptstate, truncatedstate, needsVtk,
+# outside/) are not
 # copied; the contents of outside/ are put beside the copy, i.e. outside the case directory.
 # In every text file and in the command the placeholders are replaced:
 #   @TEST_PLUGIN@   <pluginDir>/libtestSolverModule.so  (the testParticles solver module)
@@ -19,6 +20,8 @@
 #   @DUP_PLUGIN@    <pluginDir>/libduplicateModel.so    (registers fieldMinMax a second time)
 #   @CASE@          absolute path of the case copy
 # Then 0/state.fvp is written with <makeTestState>, unless the case has a file
+#   particleGenFirst the initial state of a real solver: particleGen runs in the copy first
+#                    (a harness error if it fails), so only the command's own errors count
 #   nostate          no 0/ directory at all
 #   corruptstate     a state file with one byte flipped
 #   truncatedstate   a state file cut short (the file may hold the number of bytes kept)
@@ -98,8 +101,8 @@ trap cleanup EXIT
 work=$tmp/$caseName
 mkdir -p "$work"
 cp -a "$caseDir/." "$work/" || die "cannot copy $caseDir"
-rm -rf "$work/expected" "$work/nostate" "$work/corruptstate" "$work/truncatedstate" \
-    "$work/needsVtk" "$work/outside"
+rm -rf "$work/expected" "$work/particleGenFirst" "$work/nostate" "$work/corruptstate" \
+    "$work/truncatedstate" "$work/needsVtk" "$work/outside"
 if [[ -d $caseDir/outside ]]; then
     cp -a "$caseDir/outside/." "$tmp/" || die "cannot copy $caseDir/outside"
 fi
@@ -127,7 +130,13 @@ grep -rlIZ -e @TEST_PLUGIN@ -e @NOREG_PLUGIN@ -e @DUP_PLUGIN@ -e @CASE@ --exclud
     xargs -0 -r sed -i -e "$sedScript" || die "cannot substitute the placeholders"
 
 # -- initial state --------------------------------------------------------------------------------
-if [[ -e $caseDir/nostate ]]; then
+if [[ -e $caseDir/particleGenFirst ]]; then
+    [[ -x $binDir/particleGen ]] || die "$caseName: particleGen is not a program in $binDir"
+    (cd "$work" && CI=1 timeout 15 "$binDir/particleGen" >"$meta/particleGen.log" 2>&1) || {
+        cat "$meta/particleGen.log"
+        die "$caseName: particleGen failed on the case (particleGenFirst)"
+    }
+elif [[ -e $caseDir/nostate ]]; then
     :
 elif [[ -e $caseDir/corruptstate ]]; then
     "$makeTestState" "$work/0/state.fvp" --corrupt || die "makeTestState --corrupt failed"

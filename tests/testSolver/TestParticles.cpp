@@ -1,6 +1,7 @@
 #include "TestParticles.hpp"
 
 #include "libcore/driver/Case.hpp"
+#include "libcore/error/Error.hpp"
 #include "libcore/io/StateFile.hpp"
 #include "libcore/selection/Plugins.hpp"
 #include "libcore/time/Time.hpp"
@@ -9,6 +10,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <thread>
 
@@ -28,6 +30,10 @@ ParameterSchema TestParticles::propertiesSchema() {
         .defaultValue(0.0)
         .nonNegative()
         .doc("wall time to sleep per step (signal tests)");
+    s.real("nanAtTime")
+        .unit("s")
+        .doc("test hook (failure tests): the first step that ends at or after this time gives "
+             "particle 1 a NaN velocity, which the module's check reports as a NumericalError");
     return s;
 }
 
@@ -37,7 +43,8 @@ TestParticles::TestParticles(const ModelChoice& choice, RunContext& context)
       gravity_(props_.vector("gravity")), boxMin_(props_.vector("boxMin")),
       boxMax_(props_.vector("boxMax")), restitution_(props_.real("restitution")),
       kick_(props_.real("kick")), courant_(props_.real("courant")),
-      spacing_(props_.real("spacing")), stepDelay_(props_.real("stepDelay")) {
+      spacing_(props_.real("spacing")), stepDelay_(props_.real("stepDelay")),
+      nanAtTime_(props_.has("nanAtTime") ? props_.real("nanAtTime") : great) {
     (void)choice;
     particles_.add<Vector>(field::position, "m", {}, "position", Vector::Zero());
     particles_.add<Vector>(field::velocity, "m/s", {}, "velocity", Vector::Zero());
@@ -90,7 +97,7 @@ double TestParticles::maxDeltaT() const {
     return std::min(dt, context().time.maxDeltaT());
 }
 
-void TestParticles::solve(double, double dt) {
+void TestParticles::solve(double t, double dt) {
     auto& x = particles_.get<Vector>(field::position);
     auto& u = particles_.get<Vector>(field::velocity);
     for (std::size_t i = 0; i < x.size(); ++i) {
@@ -106,6 +113,15 @@ void TestParticles::solve(double, double dt) {
             }
         }
     }
+    if (t + dt >= nanAtTime_ && x.size() > 1)
+        u[1].x() = std::numeric_limits<double>::quiet_NaN();
+    // The solvers' check: a non-finite particle stops the run, naming it, the step and the time.
+    for (std::size_t i = 0; i < x.size(); ++i)
+        if (!x[i].allFinite() || !u[i].allFinite())
+            throw NumericalError(
+                fmt::format("particle {} has a non-finite position or velocity", i),
+                fmt::format("particle {}", i), context().time.timeIndex() + 1, t + dt,
+                "remove nanAtTime from constant/testProperties.yaml");
     // Steps since the step last changed (halving or recovery restart the count).
     quietSteps_ = (dt != dtPrev_) ? 0 : quietSteps_ + 1;
     dtPrev_ = dt;

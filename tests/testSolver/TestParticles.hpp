@@ -13,6 +13,7 @@
 //     courant: 0.2            # -, max |u| dt / spacing
 //     spacing: 0.01           # m
 //     stepDelay: 0            # s of wall time per step (lets signal tests catch a run mid-way)
+//     nanAtTime: 0.3          # optional test hook: particle 1's velocity becomes NaN then
 #pragma once
 
 #include "libcore/driver/SolverModule.hpp"
@@ -44,7 +45,7 @@ private:
 
     ParameterValues props_;
     Vector gravity_, boxMin_, boxMax_;
-    double restitution_, kick_, courant_, spacing_, stepDelay_;
+    double restitution_, kick_, courant_, spacing_, stepDelay_, nanAtTime_;
 
     ParticleSet particles_;
     std::mt19937_64 rng_;

@@ -21,6 +21,7 @@
 #include <csignal>
 #include <fmt/format.h>
 #include <fstream>
+#include <map>
 #include <random>
 #include <thread>
 
@@ -210,6 +211,147 @@ TEST(Driver, SigtermWritesCurrentTimeAndRestartContinuesExactly) {
 }
 TEST(Driver, SigintWritesCurrentTimeAndRestartContinuesExactly) {
     stopWithSignal(SIGINT);
+}
+
+/// Every file below the case's time directories with its bytes (what "unchanged" compares).
+std::map<std::string, std::string> timeDirectoryFiles(const TempCase& c) {
+    std::map<std::string, std::string> files;
+    for (const auto& t : listTimeDirectories(c.dir()))
+        for (const auto& e : fs::recursive_directory_iterator(t.path))
+            if (e.is_regular_file())
+                files[fs::relative(e.path(), c.dir()).string()] = fileBytes(e.path());
+    return files;
+}
+
+/// The crash directory ("crash/<name>") the note of a numerical error names, or "".
+std::string crashDirectoryIn(const std::string& output) {
+    const auto p = output.find("is in crash/");
+    if (p == std::string::npos)
+        return {};
+    const auto b = p + std::string("is in ").size();
+    return output.substr(b, output.find("/;", b) - b);
+}
+
+TEST(Driver, NumericalErrorWritesTheLastGoodStateToCrashAndOverwritesNothing) {
+    TempCase whole("nanwhole"), c("nan");
+    CaseOptions o;
+    o.endTime = 1.0;
+    writeCase(whole, o);
+    ASSERT_EQ(run(whole).exitCode, 0);
+
+    // A good run to 0.4, then the NaN (test hook) in the step that ends at or after 0.43.
+    o.endTime = 0.4;
+    writeCase(c, o);
+    ASSERT_EQ(run(c).exitCode, 0);
+    const auto before = timeDirectoryFiles(c);
+    setEndTime(c, 1.0);
+    const std::string props = c.read("constant/testProperties.yaml");
+    c.write("constant/testProperties.yaml", props + "nanAtTime: 0.43\n");
+    const auto r = run(c);
+    ASSERT_EQ(r.exitCode, 3) << r.output;
+    EXPECT_NE(r.output.find("fvpRun: Numerical error: particle 1 has a non-finite position or "
+                            "velocity"),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("where: particle 1, step "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("note:  the last good state (step "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("the last time directory written is 0.4/"), std::string::npos)
+        << r.output;
+
+    // Nothing written before is changed, no time directory is added.
+    EXPECT_EQ(timeDirectoryFiles(c), before);
+    const std::string crash = crashDirectoryIn(r.output);
+    ASSERT_FALSE(crash.empty()) << r.output;
+    ASSERT_TRUE(fs::is_regular_file(c.dir() / crash / "state.fvp")) << crash;
+    EXPECT_NE(c.read(crash + "/error.txt").find("non-finite"), std::string::npos);
+    const std::string crashName = fs::path(crash).filename().string();
+    // The state at the start of the failing step: after 0.4, before the hook's time.
+    const StateReader lastGood = StateReader::read(c.dir() / crash / "state.fvp");
+    const double crashTime = lastGood.getReal("time.value");
+    EXPECT_GT(crashTime, 0.4);
+    EXPECT_LT(crashTime, 0.43);
+    EXPECT_NEAR(crashTime, std::stod(crashName), 1e-6);
+
+    // The same failure again: a second crash directory, the first one untouched.
+    const std::string firstCrash = fileBytes(c.dir() / crash / "state.fvp");
+    const auto again = run(c);
+    ASSERT_EQ(again.exitCode, 3) << again.output;
+    EXPECT_EQ(crashDirectoryIn(again.output), crash + "-2") << again.output;
+    EXPECT_TRUE(fileBytes(c.dir() / crash / "state.fvp") == firstCrash);
+    EXPECT_TRUE(fileBytes(c.dir() / (crash + "-2") / "state.fvp") == firstCrash);
+    EXPECT_EQ(timeDirectoryFiles(c), before);
+
+    // The last good state is complete: copied into the case (as the note says) and run on
+    // without the hook, it ends bitwise on the unbroken run's state.
+    fs::copy(c.dir() / crash, c.dir() / crashName, fs::copy_options::recursive);
+    c.write("constant/testProperties.yaml", props);
+    const auto resumed = run(c);
+    ASSERT_EQ(resumed.exitCode, 0) << resumed.output;
+    EXPECT_NE(resumed.output.find("Starting from time " + crashName), std::string::npos)
+        << resumed.output;
+    EXPECT_TRUE(fileBytes(c.dir() / "1" / "state.fvp") ==
+                fileBytes(whole.dir() / "1" / "state.fvp"));
+}
+
+TEST(Driver, NumericalErrorInTheFirstStepSavesTheStartState) {
+    TempCase c("nanfirst");
+    CaseOptions o;
+    o.endTime = 0.2;
+    writeCase(c, o);
+    c.write("constant/testProperties.yaml",
+            c.read("constant/testProperties.yaml") + "nanAtTime: 0\n");
+    const auto before = timeDirectoryFiles(c);
+    const auto r = run(c);
+    ASSERT_EQ(r.exitCode, 3) << r.output;
+    EXPECT_NE(r.output.find("where: particle 1, step 1, time "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("it equals time directory 0/"), std::string::npos) << r.output;
+    ASSERT_EQ(crashDirectoryIn(r.output), "crash/0");
+    // The start state, completed by the module (generator, controller) and the time's entries.
+    const StateReader start = StateReader::read(c.dir() / "0/state.fvp");
+    const StateReader saved = StateReader::read(c.dir() / "crash/0/state.fvp");
+    EXPECT_EQ(saved.getReal("time.value"), 0.0);
+    EXPECT_EQ(saved.getInt("time.index"), 0);
+    for (const std::string key : {"particles/position", "particles/velocity"})
+        EXPECT_EQ(saved.getReals(key), start.getReals(key)) << key;
+    EXPECT_TRUE(saved.has("testParticles.rng"));
+    EXPECT_EQ(timeDirectoryFiles(c), before);
+}
+
+TEST(Driver, MaxStepsStopsWithTheStateWrittenAndRestartContinuesExactly) {
+    TempCase whole("maxwhole"), c("maxsteps");
+    CaseOptions o;
+    o.endTime = 0.5;
+    writeCase(whole, o);
+    writeCase(c, o);
+    ASSERT_EQ(run(whole).exitCode, 0);
+    const auto r = runProcess(application("fvpRun"), {"--max-steps", "37"}, c.dir());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("Stopped after 37 steps (--max-steps)"), std::string::npos) << r.output;
+    const auto times = listTimeDirectories(c.dir());
+    ASSERT_GE(times.size(), 2u);
+    EXPECT_EQ(StateReader::read(times.back().path / "state.fvp").getInt("time.index"), 37);
+    const auto rest = run(c);
+    ASSERT_EQ(rest.exitCode, 0) << rest.output;
+    EXPECT_TRUE(fileBytes(c.dir() / "0.5" / "state.fvp") ==
+                fileBytes(whole.dir() / "0.5" / "state.fvp"));
+}
+
+TEST(Driver, RestartRemovesLeftoversOfInterruptedWrites) {
+    TempCase c("leftovers");
+    CaseOptions o;
+    o.endTime = 0.2;
+    writeCase(c, o);
+    // What a kill -9 in the middle of a write or purge leaves behind.
+    c.write(".0.1.writing/state.fvp", "half a state");
+    c.write(".0.05.old/state.fvp", "an old state");
+    c.write(".0.3.purging/time.yaml", "x");
+    c.write(".notMine.writing/keep", "a user's hidden directory");
+    ASSERT_EQ(run(c).exitCode, 0);
+    EXPECT_FALSE(fs::exists(c.dir() / ".0.1.writing"));
+    EXPECT_FALSE(fs::exists(c.dir() / ".0.05.old"));
+    EXPECT_FALSE(fs::exists(c.dir() / ".0.3.purging"));
+    EXPECT_TRUE(fs::exists(c.dir() / ".notMine.writing/keep"));
+    EXPECT_EQ(timeNames(c), (std::vector<std::string>{"0", "0.1", "0.2"}));
 }
 
 TEST(Driver, PurgeWriteKeepsNewestAndStart) {

@@ -1,56 +1,75 @@
 # Every tutorial shortened (label tutorials); the full runs are the tutorials' own Allrun.
+# Each tutorial has three tests:
+#   tutorial.<name>          the shortened Allrun, fresh, with one thread (a fixture: its copy is
+#                            kept in tests/tutorials/kept/<name> for the two below)
+#   tutorial.<name>.restart  one of its runs again: half the steps, then restarted from
+#                            latestTime; the final state must equal the fresh run's bitwise
+#   tutorial.<name>.threads  the same run with 2 threads (every parallel loop threaded); the
+#                            final state must equal the fresh run's bitwise
+# runTutorial.sh describes the modes; each added test repeats a run of a few hundred steps.
 set(tutorial_path "PATH=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}:$ENV{PATH}")
+set(tutorial_runner ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh)
+set(tutorial_kept ${CMAKE_CURRENT_BINARY_DIR}/kept)
 
-add_test(NAME tutorial.dem.cylinderCollapse
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}/tutorials/dem/cylinderCollapse
-            LAYERS=6 ENSEMBLE=2 END_TIME=0.05
-            collapse.png results.md layers6/VTK/layers6.pvd layers6/postProcessing/centroid/-1/centroid.dat
-            layers6/ensemble/centroid.dat)
-set_tests_properties(tutorial.dem.cylinderCollapse PROPERTIES LABELS tutorials TIMEOUT 600)
-set_tests_properties(tutorial.dem.cylinderCollapse PROPERTIES ENVIRONMENT "${tutorial_path}")
+# openfvp_tutorial(<name> <tutorialDir> <run> TIMEOUT <s> ARGS <VAR=value... check...>)
+#   <run>: the case directory of the copy whose run the restart and thread tests repeat.
+function(openfvp_tutorial name dir run)
+    cmake_parse_arguments(T "" "TIMEOUT" "ARGS" ${ARGN})
+    set(kept ${tutorial_kept}/${name})
+    add_test(NAME tutorial.${name}
+        COMMAND ${tutorial_runner} --keep ${kept} ${PROJECT_SOURCE_DIR}/tutorials/${dir} ${T_ARGS})
+    add_test(NAME tutorial.${name}.restart COMMAND ${tutorial_runner} --restart ${kept} ${run})
+    add_test(NAME tutorial.${name}.threads COMMAND ${tutorial_runner} --threads ${kept} ${run})
+    add_test(NAME tutorial.${name}.cleanup COMMAND ${CMAKE_COMMAND} -E rm -rf ${kept})
+    set_tests_properties(tutorial.${name} PROPERTIES FIXTURES_SETUP tutorial.${name})
+    set_tests_properties(tutorial.${name}.restart tutorial.${name}.threads
+        PROPERTIES FIXTURES_REQUIRED tutorial.${name})
+    set_tests_properties(tutorial.${name}.cleanup PROPERTIES FIXTURES_CLEANUP tutorial.${name})
+    set_tests_properties(tutorial.${name} tutorial.${name}.restart tutorial.${name}.threads
+        tutorial.${name}.cleanup
+        PROPERTIES LABELS tutorials TIMEOUT ${T_TIMEOUT}
+                   ENVIRONMENT "OMP_NUM_THREADS=1;${tutorial_path}")
+endfunction()
+
+openfvp_tutorial(dem.cylinderCollapse dem/cylinderCollapse layers6 TIMEOUT 600 ARGS
+    LAYERS=6 ENSEMBLE=2 END_TIME=0.05
+    collapse.png results.md layers6/VTK/layers6.pvd layers6/postProcessing/centroid/-1/centroid.dat
+    layers6/ensemble/centroid.dat)
 
 # FVP tutorials: a few hundredths of a second each (< 60 s on 2 cores with OMP_NUM_THREADS=1).
-add_test(NAME tutorial.fvp.hydrostaticTank
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}/tutorials/fvp/hydrostaticTank
-            END_TIME=0.01
-            results.md hydrostatic.png log.fvpFlow VTK/case.pvd
-            postProcessing/bottom/0/pressureProbes.dat postProcessing/walls/0/wallForces.dat
-            postProcessing/fluid/0/fluidStatistics.dat)
-add_test(NAME tutorial.fvp.damBreak
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}/tutorials/fvp/damBreak
-            CASES=mm2 RESOLUTIONS=20 END_TIME=0.03
-            damBreak_mm2.png results.md mm2-20/log.fvpFlow mm2-20/VTK/mm2-20.pvd
-            mm2-20/postProcessing/front/0/surgeFront.dat mm2-20/postProcessing/height/0/columnHeight.dat)
-add_test(NAME tutorial.fvp.damBreakPlate
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}/tutorials/fvp/damBreakPlate
-            END_TIME=0.01
-            short/front.png short/log.fvpFlow short/VTK/short.pvd
-            short/postProcessing/front/0/surgeFront.dat short/postProcessing/height/0/columnHeight.dat
-            short/postProcessing/probes/0/pressureProbes.dat short/postProcessing/walls/0/wallForces.dat
-            short/postProcessing/fluid/0/fluidStatistics.dat)
-add_test(NAME tutorial.fvp.poiseuille
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}/tutorials/fvp/poiseuille
-            RESOLUTIONS=20 END_TIME=0.03
-            results.md poiseuille.png poiseuille-20/log.fvpFlow poiseuille-20/VTK/poiseuille-20.pvd
-            poiseuille-20/postProcessing/profile/0/velocityProfile.dat
-            poiseuille-20/postProcessing/fluid/0/fluidStatistics.dat)
-set_tests_properties(tutorial.fvp.hydrostaticTank tutorial.fvp.damBreak tutorial.fvp.damBreakPlate
-    tutorial.fvp.poiseuille
-    PROPERTIES LABELS tutorials TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=1;${tutorial_path}")
+openfvp_tutorial(fvp.hydrostaticTank fvp/hydrostaticTank . TIMEOUT 300 ARGS
+    END_TIME=0.01
+    results.md hydrostatic.png log.fvpFlow VTK/case.pvd
+    postProcessing/bottom/0/pressureProbes.dat postProcessing/walls/0/wallForces.dat
+    postProcessing/fluid/0/fluidStatistics.dat)
+openfvp_tutorial(fvp.damBreak fvp/damBreak mm2-20 TIMEOUT 300 ARGS
+    CASES=mm2 RESOLUTIONS=20 END_TIME=0.03
+    damBreak_mm2.png results.md mm2-20/log.fvpFlow mm2-20/VTK/mm2-20.pvd
+    mm2-20/postProcessing/front/0/surgeFront.dat mm2-20/postProcessing/height/0/columnHeight.dat)
+openfvp_tutorial(fvp.damBreakPlate fvp/damBreakPlate short TIMEOUT 300 ARGS
+    END_TIME=0.01
+    short/front.png short/log.fvpFlow short/VTK/short.pvd
+    short/postProcessing/front/0/surgeFront.dat short/postProcessing/height/0/columnHeight.dat
+    short/postProcessing/probes/0/pressureProbes.dat short/postProcessing/walls/0/wallForces.dat
+    short/postProcessing/fluid/0/fluidStatistics.dat)
+openfvp_tutorial(fvp.poiseuille fvp/poiseuille poiseuille-20 TIMEOUT 300 ARGS
+    RESOLUTIONS=20 END_TIME=0.03
+    results.md poiseuille.png poiseuille-20/log.fvpFlow poiseuille-20/VTK/poiseuille-20.pvd
+    poiseuille-20/postProcessing/profile/0/velocityProfile.dat
+    poiseuille-20/postProcessing/fluid/0/fluidStatistics.dat)
+openfvp_tutorial(fvp.standingWave fvp/standingWave h24 TIMEOUT 300 ARGS
+    RESOLUTIONS=24 END_TIME=0.02
+    results.md standingWave.png h24/log.fvpFlow h24/VTK/h24.pvd)
 
 # Coupled (fvpDemFlow) tutorials, shortened: a few hundred steps at dl = 2 mm.
-add_test(NAME tutorial.fvpDem.floatingCylinder
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}/tutorials/fvpDem/floatingCylinder
-            DENSITIES=500 END_TIME=0.02
-            results.md floatingCylinder.png rho500/log.fvpDemFlow rho500/VTK/rho500.pvd
-            rho500/postProcessing/body/0/centroid.dat rho500/postProcessing/forces/0/bodyForces.dat
-            rho500/postProcessing/level/0/surfaceElevation.dat)
-add_test(NAME tutorial.fvpDem.damBreakCylinders
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh ${PROJECT_SOURCE_DIR}/tutorials/fvpDem/damBreakCylinders
-            LAYERS=6 SPACING=2e-3 END_TIME=-0.99
-            results.md centroid.png snapshots_layers6.png
-            layers6-dem/log.fvpDemFlow layers6-nodem/log.fvpDemFlow layers6-dem/VTK/layers6-dem.pvd
-            layers6-dem/postProcessing/centroid/-1/centroid.dat
-            layers6-dem/postProcessing/forces/-1/bodyForces.dat)
-set_tests_properties(tutorial.fvpDem.floatingCylinder tutorial.fvpDem.damBreakCylinders
-    PROPERTIES LABELS tutorials TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=1;${tutorial_path}")
+openfvp_tutorial(fvpDem.floatingCylinder fvpDem/floatingCylinder rho500 TIMEOUT 300 ARGS
+    DENSITIES=500 END_TIME=0.02
+    results.md floatingCylinder.png rho500/log.fvpDemFlow rho500/VTK/rho500.pvd
+    rho500/postProcessing/body/0/centroid.dat rho500/postProcessing/forces/0/bodyForces.dat
+    rho500/postProcessing/level/0/surfaceElevation.dat)
+openfvp_tutorial(fvpDem.damBreakCylinders fvpDem/damBreakCylinders layers6-dem TIMEOUT 300 ARGS
+    LAYERS=6 SPACING=2e-3 END_TIME=-0.99
+    results.md centroid.png snapshots_layers6.png
+    layers6-dem/log.fvpDemFlow layers6-nodem/log.fvpDemFlow layers6-dem/VTK/layers6-dem.pvd
+    layers6-dem/postProcessing/centroid/-1/centroid.dat
+    layers6-dem/postProcessing/forces/-1/bodyForces.dat)

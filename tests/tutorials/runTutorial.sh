@@ -1,17 +1,105 @@
 #!/bin/bash
-# Run a tutorial shortened in a scratch copy: runTutorial.sh <tutorialDir> <check...>
-# Environment variables given after the directory (VAR=value) are passed to its Allrun.
-# Each check is a file that must exist afterwards (relative to the copy).
+# Run a tutorial shortened in a scratch copy, and check its runs restart and thread bitwise.
+#
+#   runTutorial.sh [--keep DIR] <tutorialDir> [VAR=value...] [check...]
+#       The fresh run. Environment variables (VAR=value) are passed to its Allrun; each check is
+#       a file that must exist afterwards (relative to the copy). With --keep the copy is made
+#       in DIR (replaced if it exists) and kept for the two modes below.
+#   runTutorial.sh --restart DIR <run>
+#       <run> is a case directory of the kept copy (relative to it, "." for a plain case) that
+#       the fresh run has run. Its run is repeated in a scratch copy from its first time to the
+#       first time the fresh run wrote at least MIN_STEPS (default 100) steps later, or its last
+#       time: half the steps (--max-steps), then restarted with startFrom: latestTime to the
+#       end. The final state must equal the fresh run's state of that time bit for bit.
+#   runTutorial.sh --threads DIR <run>
+#       The run repeated from its first time with OMP_NUM_THREADS=2 and
+#       OPENFVP_PARALLEL_THRESHOLD=1 (every parallel loop threaded, even in a small case); the
+#       state at the end (chosen as for --restart) must equal the fresh run's (OMP_NUM_THREADS=1)
+#       bit for bit.
 #
 # The copy always starts clean: its Allclean (or, without one, cleanCase of etc/CleanFunctions)
 # removes results copied from a run in the source tree, so startFrom: latestTime never restarts.
 # A case without Allrun (a plain case directory such as tutorials/fvp/hydrostaticTank) is run as
 # particleGen + the controlDict's solver, with END_TIME=<t> replacing its endTime.
 set -euo pipefail
-src=$1; shift
 root="$(cd "$(dirname "$0")/../.." && pwd)"
-work=$(mktemp -d /tmp/openfvp-tutorial-XXXXXX)
-trap 'rm -rf "$work"' EXIT
+
+timeDirs() { # the time directories of a case (numeric names holding state.fvp), by value
+    local d n
+    for d in "$1"/*/; do
+        n=$(basename "$d")
+        if [[ $n =~ ^-?[0-9.]+(e[-+]?[0-9]+)?$ && -f $d/state.fvp ]]; then echo "$n"; fi
+    done | sort -g
+}
+timeIndex() { sed -n 's/^index: *//p' "$1/time.yaml" 2>/dev/null || echo 0; }
+
+# -- the restart and thread checks of one run of a kept copy ---------------------------------
+if [[ ${1:-} == --restart || ${1:-} == --threads ]]; then
+    mode=${1#--} kept=$2 run=$3
+    src=$kept/tutorials/x/case/$run
+    [ -d "$src" ] || { echo "runTutorial: no run '$run' in $kept (did the fresh test run?)"; exit 1; }
+    first=$(timeDirs "$src" | head -1) final=$(timeDirs "$src" | tail -1)
+    [ -n "$first" ] && [ "$first" != "$final" ] || { echo "runTutorial: $src has no results"; exit 1; }
+    # The end of the repeated run: the first time the fresh run wrote at least minSteps steps
+    # after its start (steps land exactly on write times, so both runs take the same steps).
+    minSteps=${MIN_STEPS:-100}
+    firstIndex=$(timeIndex "$src/$first")
+    for t in $(timeDirs "$src"); do
+        final=$t
+        (( $(timeIndex "$src/$t") - firstIndex >= minSteps )) && break
+    done
+    . "$root/etc/RunFunctions"
+    solver=$(cd "$src" && getApplication)
+    steps=$(( $(timeIndex "$src/$final") - firstIndex ))
+    work=$(mktemp -d /tmp/openfvp-tutorial-$mode-XXXXXX)
+    trap 'rm -rf "$work"' EXIT
+    # The run's inputs: everything but its results (later times, logs, output).
+    mkdir "$work/case"
+    for f in "$src"/* "$src"/.[!.]*; do
+        [ -e "$f" ] || continue
+        n=$(basename "$f")
+        [[ $n == log.* || $n == postProcessing || $n == VTK || $n == crash || $n == ensemble ]] && continue
+        [[ $n =~ ^-?[0-9.]+(e[-+]?[0-9]+)?$ && $n != "$first" ]] && continue
+        cp -r "$f" "$work/case/"
+    done
+    start=$SECONDS
+    cd "$work/case"
+    sed -i "s/^endTime:.*/endTime: $final/" system/controlDict.yaml
+    if [ "$mode" = restart ]; then
+        half=$(( steps / 2 > 0 ? steps / 2 : 1 ))
+        OMP_NUM_THREADS=1 "$solver" --max-steps "$half" >log.first 2>&1 ||
+            { tail -20 log.first; echo "runTutorial: the first half failed"; exit 1; }
+        mid=$(timeDirs . | tail -1)
+        OMP_NUM_THREADS=1 "$solver" >log.restart 2>&1 ||
+            { tail -20 log.restart; echo "runTutorial: the restart failed"; exit 1; }
+        grep -q "^Starting from time $mid " log.restart ||
+            { grep "^Starting from" log.restart; echo "runTutorial: the restart did not start from $mid"; exit 1; }
+        what="$half of $steps steps, stopped at $mid, restarted from it"
+    else
+        # Passive waiting: spinning threads cost much more than the tiny loops on a busy machine.
+        OMP_NUM_THREADS=2 OMP_WAIT_POLICY=passive OPENFVP_PARALLEL_THRESHOLD=1 "$solver" >log.threads 2>&1 ||
+            { tail -20 log.threads; echo "runTutorial: the 2-thread run failed"; exit 1; }
+        what="$steps steps with 2 threads and every parallel loop threaded"
+    fi
+    [ "$(timeDirs . | tail -1)" = "$final" ] || { echo "runTutorial: ended at $(timeDirs . | tail -1), the fresh run at $final"; exit 1; }
+    if ! cmp -- "./$final/state.fvp" "$src/$final/state.fvp"; then
+        echo "runTutorial: FAIL ($mode): the final state $run/$final/state.fvp differs from the fresh run's ($what)"
+        exit 1
+    fi
+    echo "runTutorial: OK ($mode of $run: $what; final state $final bitwise equal to the fresh run's, $((SECONDS - start)) s)"
+    exit 0
+fi
+
+# -- the fresh run --------------------------------------------------------------------------
+keep=""
+if [[ ${1:-} == --keep ]]; then keep=$2; shift 2; fi
+src=$1; shift
+if [ -n "$keep" ]; then
+    rm -rf "$keep"; mkdir -p "$keep"; work=$(cd "$keep" && pwd)
+else
+    work=$(mktemp -d /tmp/openfvp-tutorial-XXXXXX)
+    trap 'rm -rf "$work"' EXIT
+fi
 # The copy keeps its place relative to etc/ and bin/ through symbolic links.
 mkdir -p "$work/tutorials/x"
 ln -s "$root/etc" "$work/etc"; ln -s "$root/bin" "$work/bin"; ln -s "$root/build" "$work/build"

@@ -109,6 +109,23 @@ int main(int argc, char** argv) {
                 fvp::InputLocation{c.dir().string(), {}, -1, -1},
                 "run the pre-processing (particleGen) or the solver first");
         const auto times = selectTimes(all, timeSpec, latest);
+        // Every selected field in every selected time, before anything is written.
+        for (const auto& t : times) {
+            const auto state = fvp::StateReader::read(t.path / "state.fvp");
+            fvp::ParticleSet ps;
+            state.getParticles("particles", ps);
+            for (const std::string& name : fields)
+                if (!ps.has(name)) {
+                    std::vector<std::string> names;
+                    for (const auto& f : ps.fields())
+                        names.push_back(f->info.name);
+                    throw fvp::InputError(
+                        fmt::format("the state of time {} has no particle field '{}'", t.name,
+                                    name),
+                        fvp::InputLocation{"command line", "--fields", -1, -1},
+                        "choose among its fields: " + fvp::join(names));
+                }
+        }
         const fs::path out = c.dir() / directory;
         const fs::path pvdFile = out / (c.name() + ".pvd");
         fvp::PvdCollection pvd =

@@ -218,6 +218,13 @@ int main(int argc, char** argv) {
                                 i, b.source, b.position.x(), b.position.y(), b.diameter),
                     "move the generator's geometry inside the domain or enlarge the domain");
         }
+        // The block of the generator that made a body (bodies record its instance name).
+        auto generatorLocation = [&](const std::string& source) {
+            for (const auto& g : gens)
+                if (g.instanceName == source)
+                    return g.dict.location();
+            return fvp::InputLocation{"system/particleGenDict.yaml", "generators", -1, -1};
+        };
         if (auto [i, j] = fvp::firstBodyOverlap(scene.bodies); i >= 0) {
             const auto& a = scene.bodies[static_cast<std::size_t>(i)];
             const auto& b = scene.bodies[static_cast<std::size_t>(j)];
@@ -226,9 +233,7 @@ int main(int argc, char** argv) {
             throw fvp::InputError(
                 fmt::format("bodies {} ('{}') and {} ('{}') overlap by {:.3g} m", i, a.source, j,
                             b.source, overlap),
-                gens.empty()
-                    ? fvp::InputLocation{"system/particleGenDict.yaml", "generators", -1, -1}
-                    : gens.front().dict.location(),
+                generatorLocation(b.source),
                 "separate the generators' geometry, add clearance, or reduce the perturbation");
         }
         const auto& pert = p.dict("perturbation");

@@ -1,0 +1,3 @@
+# 'translat' is not a prescribedMotion
+motion:
+  tank: { type: translat }

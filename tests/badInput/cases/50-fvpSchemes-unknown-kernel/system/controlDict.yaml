@@ -1,0 +1,8 @@
+# Bad-input case 50-fvpSchemes-unknown-kernel: the first line of the broken file says what is wrong.
+solver: fvpFlow
+startFrom: latestTime
+endTime: 0.002
+deltaT: 1.0e-4
+maxDeltaT: 1.0e-4
+writeControl: adjustableRunTime
+writeInterval: 0.001

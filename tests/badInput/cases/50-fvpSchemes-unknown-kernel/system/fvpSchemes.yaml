@@ -1,0 +1,2 @@
+# there is no 'gauss' kernel
+kernel: { type: gauss }

@@ -1,0 +1,2 @@
+# pressureGradient: 'pmax' is not an option
+pressureGradient: pmax

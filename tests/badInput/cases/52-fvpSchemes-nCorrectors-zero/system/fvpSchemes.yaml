@@ -1,0 +1,2 @@
+# at least one PISO corrector
+nCorrectors: 0

@@ -1,0 +1,2 @@
+# there is no 'gmres'
+pressure: { type: gmres }

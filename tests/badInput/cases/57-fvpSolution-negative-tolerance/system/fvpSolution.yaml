@@ -1,0 +1,2 @@
+# a tolerance is positive
+pressure: { type: iccg, iccg: { tolerance: -1.0e-9 } }

@@ -1,0 +1,2 @@
+# an iteration count is a whole number
+pressure: { type: iccg, iccg: { maxIterations: 2.5 } }

@@ -1,0 +1,8 @@
+# a demFlow case run with fvpFlow
+solver: demFlow
+startFrom: latestTime
+endTime: 0.002
+deltaT: 1.0e-3
+maxDeltaT: 1.0e-3
+writeControl: adjustableRunTime
+writeInterval: 0.001

@@ -1,0 +1,8 @@
+# Bad-input case 63-demProperties-wall-without-end: the first line of the broken file says what is wrong.
+solver: demFlow
+startFrom: latestTime
+endTime: 0.002
+deltaT: 1.0e-3
+maxDeltaT: 1.0e-3
+writeControl: adjustableRunTime
+writeInterval: 0.001

@@ -1,0 +1,2 @@
+# collisions is on or off
+collisions: maybe

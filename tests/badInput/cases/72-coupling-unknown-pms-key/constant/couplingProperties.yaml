@@ -1,0 +1,2 @@
+# 'inertias' misspelt
+pms: { inertias: particles }

@@ -1,0 +1,2 @@
+kernel: { type: fvpAsin }
+nCorrectors: 3

@@ -1,0 +1,7 @@
+# the PMS needs the particles' mass
+deltaT: 1.0e-6
+bodies: { density: [2700], inertiaModel: particles, particleSpacing: 4.0e-3 }
+walls:
+  left:   { type: fixed, start: [0, 0],    end: [0, 0.08] }
+  bottom: { type: fixed, start: [0, 0],    end: [0.06, 0] }
+  right:  { type: fixed, start: [0.06, 0], end: [0.06, 0.08] }

@@ -1,0 +1,2 @@
+collisions: on
+pms: { inertia: particles, omega: direct, solidVelocity: rigid }

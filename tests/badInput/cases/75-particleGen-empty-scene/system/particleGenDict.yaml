@@ -1,0 +1,4 @@
+# no generators at all
+startTime: 0
+domain: { min: [0, 0], max: [1, 1] }
+generators: {}

@@ -1,0 +1,2 @@
+# The defaults of METHOD.md.
+kernel: { type: fvpAsin }
