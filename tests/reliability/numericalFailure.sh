@@ -13,10 +13,11 @@
 #   coupledPpe         fvpDemFlow, sinkingCylinder run to 0.008 s, then the 1-iteration PPE
 # The failing run must exit with 3 and print the message, where: (entity, step, time) and note:
 # (the crash directory) lines; crash/<t>/ must hold a state at the last good time (the step
-# before the failing one) and error.txt. Then the failing run is repeated (it restarts from the
-# latest time and fails again): every file of every time directory and of the first crash
-# directory must be unchanged (md5), no time directory added, and the second last good state,
-# in crash/<t>-2/, equal to the first.
+# before the failing one) and error.txt; no time directory may be later than that time, and a
+# run continued from an earlier good run must leave that run's files unchanged. Then the failing
+# run is repeated (it restarts from the latest time and fails again): every file of every time
+# directory and of the first crash directory must be unchanged (md5), no time directory added,
+# and the second last good state, in crash/<t>-2/, equal to the first.
 set -euo pipefail
 binDir=$(cd "$1" && pwd) casesDir=$(cd "$2" && pwd) scenario=$3
 export PATH="$binDir:$PATH" OMP_NUM_THREADS=1 CI=1
@@ -90,9 +91,15 @@ grep -q "^$solver: Numerical error: " "$work/$lastGood/error.txt" || fail "$last
 lastGoodTime=$(sed -n 's/.*the last good state (step [0-9]*, time \([^ ]*\) s).*/\1/p' "$work/out")
 awk -v t="$lastGoodTime" '$1 == "value:" { d = $2 - t; if (d < 0) d = -d; exit !(d <= 1e-9 * (1 + t)) }' \
     "$work/$lastGood/time.yaml" || fail "$lastGood/time.yaml is not at time $lastGoodTime"
-# Only the crash directory is new: the time directories are as before.
-[ "$(tree | grep -v " $lastGood/")" = "$before" ] ||
-    { diff <(echo "$before") <(tree) || true; fail "the failing run changed or added time directories"; }
+# The failing step wrote no time directory: none is later than the last good state. A run that
+# started from an earlier good run (ppe, coupledPpe) changed none of that run's files.
+latest=$(cd "$work" && for d in */; do n=${d%/}; if [[ $n =~ ^-?[0-9.]+(e[-+]?[0-9]+)?$ ]]; then echo "$n"; fi; done | sort -g | tail -1)
+awk -v a="$latest" -v b="$lastGoodTime" 'BEGIN { exit !(a <= b + 1e-12) }' ||
+    fail "time directory $latest is later than the last good state ($lastGoodTime)"
+if [ "$scenario" = ppe ] || [ "$scenario" = coupledPpe ]; then
+    [ "$(tree | grep -v " $lastGood/")" = "$before" ] ||
+        { diff <(echo "$before") <(tree) || true; fail "the failing run changed or added time directories"; }
+fi
 
 # Again: the restart fails the same way; nothing written before changes.
 before=$(tree)
