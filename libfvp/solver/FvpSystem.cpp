@@ -987,6 +987,18 @@ void FvpSystem::advance(double t, double dt, long stepIndex) {
 }
 
 void FvpSystem::advanceFluid(double t, double dt, long stepIndex) {
+    try {
+        fluidStep(t, dt, stepIndex);
+    } catch (const NumericalError& e) {
+        if (e.step() >= 0)
+            throw;
+        // The linear solvers do not know the step: a factorisation or a non-finite matrix
+        // entry is reported with the step and the time it ends at.
+        throw NumericalError(e.message(), e.entity(), stepIndex, t + dt, e.hint());
+    }
+}
+
+void FvpSystem::fluidStep(double t, double dt, long stepIndex) {
     FVP_CHECK(dt > 0.0, InternalError("FvpSystem::advance with a non-positive step"));
     report_ = FvpStepReport{};
     report_.deltaT = dt;
@@ -1003,6 +1015,16 @@ void FvpSystem::advanceFluid(double t, double dt, long stepIndex) {
         for (std::size_t i = 0; i < n; ++i)
             xStar_[i] = moves(static_cast<Label>(i)) ? box_.wrap(xStart_[i] + dt * uStar_[i])
                                                      : f_->position[i];
+        // A NaN or Inf velocity shows here first, before the neighbour search would trip on it.
+        for (std::size_t i = 0; i < n; ++i)
+            if (!xStar_[i].allFinite())
+                throw NumericalError(
+                    fmt::format("particle {} has a non-finite position or velocity in PISO "
+                                "corrector {}",
+                                i, k + 1),
+                    fmt::format("{} particle {}", toString(static_cast<ParticleType>(f_->type[i])),
+                                i),
+                    stepIndex, t + dt, "reduce deltaT or the CFL number (timeStep.courant)");
         buildNeighbours(xStar_);
         {
             auto scope = timedScope(timers_, "assembly");

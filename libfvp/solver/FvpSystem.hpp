@@ -145,6 +145,7 @@ private:
     void setPressureTypes();
     void provisionalVelocity(double dt, std::span<const Vector> uStar);
     void ppeSource(double dt, long corrector);
+    void fluidStep(double t, double dt, long stepIndex); ///< advanceFluid without the rethrow
     void solvePressure(double dt, double t, long stepIndex, long corrector);
     void solveVelocity(double dt, double t, long stepIndex);
     void extrapolateDummyPressure(std::span<const double> p);

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <random>
 
 namespace fvp::dem::test {
@@ -186,6 +187,45 @@ TEST(DemSystem, ABodyLeavingTheDomainIsANumericalErrorNamingIt) {
         EXPECT_NE(m.find("42"), std::string::npos) << m;
         EXPECT_NE(m.find("left the domain"), std::string::npos) << m;
     }
+}
+
+TEST(DemSystem, ANonFiniteBodyIsANumericalErrorNamingItTheStepAndTheTime) {
+    const ParameterValues p = demProps("deltaT: 1e-5\n" + boxWalls);
+    ParticleSet b = makeBodies({{Vector(0.05, 0.1), 0.01}, {Vector(0.08, 0.1), 0.01}});
+    b.get<std::int64_t>("bodyId")[1] = 7;
+    b.get<Vector>("velocity")[1] = Vector(0.0, std::numeric_limits<double>::infinity());
+    DemSystem s(p, std::move(b));
+    try {
+        s.advance(0.0, 1e-5, 12);
+        FAIL() << "no error for an infinite velocity";
+    } catch (const NumericalError& e) {
+        const std::string m = e.paragraph();
+        EXPECT_NE(m.find("body 7 has a non-finite position"), std::string::npos) << m;
+        EXPECT_NE(m.find("bodyId 7"), std::string::npos) << m;
+        EXPECT_EQ(e.step(), 12);
+        EXPECT_DOUBLE_EQ(e.time(), 1e-5);
+    }
+}
+
+TEST(DemSystem, ABodyAcrossAWallAtTheStartIsAnInputError) {
+    // The left wall of boxWalls at x = 0 cuts through a disc centred 2 mm from it (R = 5 mm);
+    // a disc touching it (centre 5 mm away) is fine.
+    const ParameterValues p = demProps("deltaT: 1e-5\n" + boxWalls);
+    StateWriter w;
+    w.put("time.value", 0.0);
+    const fs::path file = fs::temp_directory_path() / "openfvp-acrossWall.fvp";
+    w.write(file);
+    const StateReader start = StateReader::read(file);
+    DemSystem touching(p, makeBodies({{Vector(0.005, 0.1), 0.01}}));
+    EXPECT_NO_THROW(touching.readState(start));
+    DemSystem across(p, makeBodies({{Vector(0.002, 0.1), 0.01}}));
+    try {
+        across.readState(start);
+        ADD_FAILURE() << "no error for a body across a wall";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("lies across wall"), std::string::npos) << e.what();
+    }
+    fs::remove(file);
 }
 
 TEST(DemSystem, BadBodiesAreInputErrors) {

@@ -26,6 +26,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "ThreadCount.hpp"
 
 #include <cmath>
@@ -553,6 +555,38 @@ TEST(FvpSystem, FluidOutsideTheDomainIsANumericalErrorNamingTheParticle) {
             << m;
         EXPECT_NE(m.find(fmt::format("fluid particle {}", victim)), std::string::npos) << m;
         EXPECT_NE(m.find("enlarge the domain"), std::string::npos) << m;
+    }
+}
+
+TEST(FvpSystem, ANonFiniteVelocityIsANumericalErrorNamingTheParticleStepAndTime) {
+    registerCoreModels();
+    registerFvpModels();
+    FluidState fluid = tinyFluid();
+    const auto& type = fluid.particles.get<std::int32_t>(field::type);
+    auto& u = fluid.particles.get<Vector>(field::velocity);
+    Label victim = -1;
+    for (std::size_t i = 0; i < type.size() && victim < 0; ++i)
+        if (type[i] == code(ParticleType::Fluid))
+            victim = static_cast<Label>(i);
+    ASSERT_GE(victim, 0);
+    u[at(victim)] = Vector(std::numeric_limits<double>::quiet_NaN(), 0.0);
+    FvpSystem s(settingsFrom(plateMotion), std::move(fluid), maxDeltaT);
+    const double dt = s.maxDeltaT(0.0);
+    try {
+        s.advance(0.0, dt, 7);
+        ADD_FAILURE() << "no error for a NaN velocity";
+    } catch (const NumericalError& e) {
+        EXPECT_EQ(e.step(), 7);
+        EXPECT_EQ(e.time(), dt);
+        // The NaN spreads through the pressure solve: whichever check sees it first names the
+        // step and what failed (a particle, or the pressure system it made singular).
+        const std::string m = e.paragraph();
+        EXPECT_TRUE(m.find("non-finite") != std::string::npos ||
+                    m.find("did not converge") != std::string::npos ||
+                    m.find("not positive definite") != std::string::npos ||
+                    m.find("not finite") != std::string::npos)
+            << m;
+        EXPECT_NE(m.find("step 7, time"), std::string::npos) << m;
     }
 }
 
