@@ -255,6 +255,10 @@ void NeighbourList::build(const CellList& cells, std::span<const Vector> positio
     // original arithmetic, bitwise), minimum images with them.
     std::atomic<bool> passesDisagree{false};
     const auto countAndFill = [&](const auto& metric) {
+        // A copy local to this generic lambda: clang 14 cannot capture the enclosing function's
+        // maxR2 into the OpenMP regions below ("reference to local variable declared in
+        // enclosing function").
+        const double r2Limit = maxR2;
         // Pass 1: count. Particles are visited in cell order (k) for locality; each writes only its
         // own count, so the result does not depend on the schedule. Branch-free: the particle
         // itself (r2 = 0) is counted and taken off at the end.
@@ -272,12 +276,13 @@ void NeighbourList::build(const CellList& cells, std::span<const Vector> positio
                         if (as) {
                             for (Label m = b; m < e; ++m)
                                 rowCount +=
-                                    (squaredDistance(metric, xi, xs[m]) <= maxR2) & (as[m] != 0)
+                                    ((squaredDistance(metric, xi, xs[m]) <= r2Limit) & (as[m] != 0))
                                         ? 1.0
                                         : 0.0;
                         } else {
                             for (Label m = b; m < e; ++m)
-                                rowCount += squaredDistance(metric, xi, xs[m]) <= maxR2 ? 1.0 : 0.0;
+                                rowCount +=
+                                    squaredDistance(metric, xi, xs[m]) <= r2Limit ? 1.0 : 0.0;
                         }
                         count += static_cast<Label>(rowCount);
                     });
@@ -336,7 +341,7 @@ void NeighbourList::build(const CellList& cells, std::span<const Vector> positio
             forEachStencilRow(
                 cells, xi, cells.cellOf(static_cast<Label>(i)), slack, [&](Label b, Label e) {
                     for (Label m = b; m < e; ++m) {
-                        const bool accept = (squaredDistance(metric, xi, xs[m]) <= maxR2) &
+                        const bool accept = (squaredDistance(metric, xi, xs[m]) <= r2Limit) &
                                             (m != k) & (!as || as[m] != 0);
                         Label* const slot = pos < count ? cand + pos : &dummy;
                         *slot = m;
