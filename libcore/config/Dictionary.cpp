@@ -60,10 +60,22 @@ std::string displayName(const fs::path& file, const IncludeRoots& roots) {
     return file.string();
 }
 
+/// Far more entries than any case dictionary has. Only YAML aliases of aliases get there: each
+/// `*name` stands for its anchor's whole block, so k nested levels of n aliases mean n^k
+/// entries to visit here and in every reader — a few lines of text that never finish loading.
+constexpr std::size_t maxDictionaryEntries = 1'000'000;
+
 /// yaml-cpp keeps both entries of a repeated key and returns the first: refuse it instead, a
-/// value appended to override an earlier one would otherwise be ignored silently.
+/// value appended to override an earlier one would otherwise be ignored silently. Also refuses
+/// a dictionary that expands to more than maxDictionaryEntries entries.
 void checkDuplicateKeys(const YAML::Node& node, const std::string& display,
-                        const std::string& keyPath) {
+                        const std::string& keyPath, std::size_t& visited) {
+    if (++visited > maxDictionaryEntries)
+        throw InputError(
+            fmt::format("the dictionary expands to more than {} entries", maxDictionaryEntries),
+            markLocation(node.Mark(), display, keyPath),
+            "aliases (*name) of blocks that contain aliases multiply: write the "
+            "entries out, or share a block through 'include:'");
     if (node.IsMap()) {
         std::map<std::string, YAML::Mark> seen;
         for (const auto& kv : node) {
@@ -75,12 +87,17 @@ void checkDuplicateKeys(const YAML::Node& node, const std::string& display,
                                  markLocation(kv.first.Mark(), display, path),
                                  "keep one of the two entries");
             seen.emplace(key, kv.first.Mark());
-            checkDuplicateKeys(kv.second, display, path);
+            checkDuplicateKeys(kv.second, display, path, visited);
         }
     } else if (node.IsSequence()) {
         for (std::size_t i = 0; i < node.size(); ++i)
-            checkDuplicateKeys(node[i], display, fmt::format("{}[{}]", keyPath, i));
+            checkDuplicateKeys(node[i], display, fmt::format("{}[{}]", keyPath, i), visited);
     }
+}
+
+void checkDuplicateKeys(const YAML::Node& node, const std::string& display) {
+    std::size_t visited = 0;
+    checkDuplicateKeys(node, display, {}, visited);
 }
 
 YAML::Node parseFile(const fs::path& file, const std::string& display, const InputLocation& from) {
@@ -93,7 +110,7 @@ YAML::Node parseFile(const fs::path& file, const std::string& display, const Inp
                          from, "give the path of a .yaml file");
     try {
         YAML::Node node = YAML::LoadFile(file.string());
-        checkDuplicateKeys(node, display, {});
+        checkDuplicateKeys(node, display);
         return node;
     } catch (const YAML::ParserException& e) {
         throw InputError(fmt::format("YAML syntax error: {}", e.msg),
@@ -222,7 +239,7 @@ Dictionary Dictionary::fromString(const std::string& text, const std::string& na
     YAML::Node node;
     try {
         node = YAML::Load(text);
-        checkDuplicateKeys(node, name, {});
+        checkDuplicateKeys(node, name);
     } catch (const YAML::ParserException& e) {
         throw InputError(fmt::format("YAML syntax error: {}", e.msg),
                          markLocation(e.mark, name, {}), "fix the YAML syntax at that line");

@@ -196,6 +196,31 @@ TEST(DictionaryParse, DuplicateKeyIsAnError) {
     EXPECT_NO_THROW((void)parse("a: {x: 1}\nb: {x: 2}\n"));
 }
 
+TEST(DictionaryParse, AliasesStillWork) {
+    const Dictionary d = parse("a: &v [1, 2]\nb: *v\nc: &m {x: 3}\nd: *m\n");
+    EXPECT_EQ(d.get<std::vector<double>>("b"), (std::vector<double>{1, 2}));
+    EXPECT_EQ(d.at("d").get<Label>("x"), 3);
+}
+
+// Nine lines of aliases of aliases stand for 10^9 entries: the duplicate-key walk over them never
+// finished (fuzzDictionary timed out on tests/fuzz/regressions/fuzzDictionary/
+// timeout-aliasesOfAliases.yaml). Now refused after a million entries.
+TEST(DictionaryParse, AliasesThatMultiplyAreRefused) {
+    std::string text = "l0: &l0 [x, x, x, x, x, x, x, x, x, x]\n";
+    for (int level = 1; level < 9; ++level) {
+        const std::string ref = "*l" + std::to_string(level - 1);
+        text += "l" + std::to_string(level) + ": &l" + std::to_string(level) + " [";
+        for (int k = 0; k < 10; ++k)
+            text += (k ? ", " : "") + ref;
+        text += "]\n";
+    }
+    auto e = inputErrorOf([&] { (void)parse(text); });
+    ASSERT_TRUE(e);
+    EXPECT_CONTAINS(e->message(), "expands to more than 1000000 entries");
+    EXPECT_EQ(e->location().file, "test.yaml");
+    EXPECT_CONTAINS(e->hint(), "aliases");
+}
+
 // -- locations ------------------------------------------------------------------------------------
 
 TEST(DictionaryLocation, KeysHaveOneBasedLineAndColumn) {
