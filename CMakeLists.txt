@@ -31,6 +31,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(OpenFVPHelpers)
+include(Sanitizers)
 
 # ---------------------------------------------------------------------------
 # Dependencies (Debian packages; see etc/install-dependencies)

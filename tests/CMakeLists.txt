@@ -13,7 +13,7 @@ endif()
 gtest_discover_tests(unitTests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(support)
-foreach(sub install testSolver badInput verification regression tutorials fvp dem coupling)
+foreach(sub install testSolver badInput verification regression tutorials fvp dem coupling fuzz)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
         add_subdirectory(${sub})
     endif()

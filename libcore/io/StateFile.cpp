@@ -525,9 +525,13 @@ void StateReader::fail(const std::string& what, const std::string& hint) const {
 }
 
 StateReader StateReader::read(const std::filesystem::path& file) {
+    return parse(readWholeFile(file), file);
+}
+
+StateReader StateReader::parse(std::vector<std::byte> data, const std::filesystem::path& file) {
     StateReader r;
     r.file_ = file;
-    r.data_ = readWholeFile(file);
+    r.data_ = std::move(data);
     const std::vector<std::byte>& d = r.data_;
     const std::size_t n = d.size();
 

@@ -107,6 +107,10 @@ public:
     /// Read and verify magic, version, endianness, sizes and checksum. IoError when the file
     /// cannot be read, is not a state file, is newer than this build, or is truncated/corrupt.
     static StateReader read(const std::filesystem::path& file);
+    /// The same checks on the bytes of a state file already in memory; `file` names it in
+    /// errors. (read() is readWholeFile + parse; the fuzz target tests/fuzz/fuzzStateReader.cpp
+    /// calls this directly.)
+    static StateReader parse(std::vector<std::byte> data, const std::filesystem::path& file);
 
     const std::filesystem::path& file() const { return file_; }
 
