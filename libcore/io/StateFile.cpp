@@ -535,9 +535,9 @@ StateReader StateReader::parse(std::vector<std::byte> data, const std::filesyste
     const std::vector<std::byte>& d = r.data_;
     const std::size_t n = d.size();
 
-    // Magic.
+    // Magic. (An empty vector may have no storage: memcmp must not see its null pointer.)
     const std::size_t m = std::min(n, magic.size());
-    if (std::memcmp(d.data(), magic.data(), m) != 0)
+    if (m > 0 && std::memcmp(d.data(), magic.data(), m) != 0)
         r.fail("not an OpenFVP state file (wrong magic bytes)",
                "point the run at a state file written by OpenFVP; " + std::string(corruptHint));
     if (n < headerSize + checksumSize)

@@ -489,6 +489,21 @@ TEST_F(StateFileTest, MissingFileIsIoError) {
     EXPECT_THROW((void)StateReader::read(dir()), IoError); // a directory
 }
 
+// Found by fuzzStateReader (tests/fuzz/regressions/fuzzStateReader/crash-emptyFileMemcmpNull):
+// the magic check passed the null data pointer of an empty vector to memcmp, undefined
+// behaviour that UBSan reports; the empty file is now refused as truncated.
+TEST_F(StateFileTest, EmptyFileIsTruncated) {
+    try {
+        (void)StateReader::parse({}, "empty.fvp");
+        FAIL() << "an empty state file was accepted";
+    } catch (const IoError& e) {
+        EXPECT_NE(std::string(e.what()).find("truncated (0 bytes"), std::string::npos) << e.what();
+        EXPECT_EQ(e.where(), "empty.fvp");
+    }
+    touch(dir() / "empty.fvp", "");
+    EXPECT_THROW((void)StateReader::read(dir() / "empty.fvp"), IoError);
+}
+
 TEST_F(StateFileTest, MissingKeyAndWrongKindNameKeyAndFile) {
     const fs::path file = writeSmall(dir());
     const auto r = StateReader::read(file);
