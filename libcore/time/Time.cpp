@@ -10,6 +10,21 @@
 
 namespace fvp {
 
+namespace {
+
+/// More write intervals than a long can count (|q| >= 9e18), or a NaN/infinite time: the cast
+/// to long would be undefined behaviour.
+bool countable(double q) {
+    return std::abs(q) < 9.0e18;
+}
+
+/// Whole write intervals in t (the index of the last write time at or before t).
+double writeIntervalsIn(double t, double interval) {
+    return std::floor(t / interval + 1e-9);
+}
+
+} // namespace
+
 WriteControl parseWriteControl(const std::string& w) {
     if (w == "timeStep")
         return WriteControl::TimeStep;
@@ -89,6 +104,13 @@ Time::Time(const ParameterValues& p)
                                   "writeControl: timeStep",
                                   writeInterval_),
                       "give an integer, or use writeControl: adjustableRunTime for seconds");
+    if (writeControl_ != WriteControl::TimeStep)
+        for (const char* name : {"startTime", "endTime"})
+            if (!countable(writeIntervalsIn(p.real(name), writeInterval_)))
+                throw p.error(name,
+                              fmt::format("{} {} s is more than 9e18 write intervals of {} s", name,
+                                          p.real(name), writeInterval_),
+                              "choose a larger writeInterval, or a finite time of sensible size");
     if (p.has("maxDeltaT") && deltaT0_ > maxDeltaT_)
         throw p.error("deltaT",
                       fmt::format("deltaT {} is larger than maxDeltaT {}", deltaT0_, maxDeltaT_),
@@ -107,11 +129,19 @@ double Time::tolerance() const {
 }
 
 void Time::setStart(double t, long index) {
+    if (writeControl_ != WriteControl::TimeStep) {
+        const double q = writeIntervalsIn(t, writeInterval_);
+        if (!countable(q))
+            throw IoError(fmt::format("start time {} s is more than 9e18 write intervals of {} s",
+                                      t, writeInterval_),
+                          "start time directory " + fvp::timeName(t, precision_),
+                          "start from a time directory of sensible size, or choose a larger "
+                          "writeInterval");
+        writeIndex_ = static_cast<long>(q);
+    }
     value_ = t;
     index_ = index;
     writeTime_ = false;
-    if (writeControl_ != WriteControl::TimeStep)
-        writeIndex_ = static_cast<long>(std::floor(t / writeInterval_ + 1e-9));
 }
 
 double Time::nextWriteTime() const {
@@ -193,14 +223,35 @@ void Time::writeState(StateWriter& state) const {
 }
 
 void Time::readState(const StateReader& state) {
-    value_ = state.getReal("time.value");
-    index_ = static_cast<long>(state.getInt("time.index"));
-    if (state.has("time.deltaT"))
-        deltaT_ = state.getReal("time.deltaT");
+    const double value = state.getReal("time.value");
+    const std::int64_t index = state.getInt("time.index");
+    const double deltaT = state.has("time.deltaT") ? state.getReal("time.deltaT") : deltaT_;
+    const char* corrupt = "the state file is damaged or was not written by OpenFVP; restart from "
+                          "another time directory";
+    auto fail = [&](const std::string& what) {
+        throw IoError(what, state.file().string(), corrupt);
+    };
+    if (!std::isfinite(value))
+        fail(fmt::format("state file entry 'time.value' is {}, not a finite time", value));
+    if (index < 0)
+        fail(fmt::format("state file entry 'time.index' is {}, a negative step count", index));
+    if (!(deltaT > 0.0) || !std::isfinite(deltaT))
+        fail(fmt::format("state file entry 'time.deltaT' is {}, not a positive time step", deltaT));
     // Write times are multiples of the *current* writeInterval, so a restart that changes it
     // writes on the new multiples; for an unchanged interval this equals the stored count.
-    if (writeControl_ != WriteControl::TimeStep)
-        writeIndex_ = static_cast<long>(std::floor(value_ / writeInterval_ + 1e-9));
+    if (writeControl_ != WriteControl::TimeStep) {
+        const double q = writeIntervalsIn(value, writeInterval_);
+        if (!countable(q))
+            throw IoError(fmt::format("the state's time {} s is more than 9e18 write intervals of "
+                                      "{} s",
+                                      value, writeInterval_),
+                          state.file().string(),
+                          "choose a larger writeInterval, or restart from another time directory");
+        writeIndex_ = static_cast<long>(q);
+    }
+    value_ = value;
+    index_ = static_cast<long>(index);
+    deltaT_ = deltaT;
     writeTime_ = false;
 }
 

@@ -551,6 +551,55 @@ TEST_F(TimeControl, ReadStateWithoutWriteIndexFallsBackToSetStart) {
     EXPECT_BITWISE_EQ(time.nextWriteTime(), 5 * 0.1);
 }
 
+// Found by fuzzStateReader (tests/fuzz/regressions/fuzzStateReader/crash-hugeTimeValue): a state
+// with time.value -4.5e269 (or 1e300, or NaN) made readState cast floor(value / writeInterval) to
+// long, undefined behaviour (UBSan: "outside the range of representable values"). Now an IoError
+// naming the file; a bad index or deltaT is refused too, and the Time is left unchanged.
+TEST_F(TimeControl, ReadStateRefusesTimesItCannotCount) {
+    struct Case {
+        double value;
+        std::int64_t index;
+        double deltaT;
+        const char* message;
+    };
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    for (const Case& c :
+         {Case{1e300, 1, 0.01, "more than 9e18 write intervals"},
+          Case{nan, 1, 0.01, "not a finite time"}, Case{-inf, 1, 0.01, "not a finite time"},
+          Case{0.5, -3, 0.01, "negative step count"}, Case{0.5, 1, 0.0, "not a positive time step"},
+          Case{0.5, 1, nan, "not a positive time step"}}) {
+        StateWriter writer;
+        writer.put("time.value", c.value);
+        writer.put("time.index", c.index);
+        writer.put("time.deltaT", c.deltaT);
+        const fs::path file = tempFile("bad.fvp");
+        writer.write(file);
+        Time time = makeTime(adjustable);
+        try {
+            time.readState(StateReader::read(file));
+            ADD_FAILURE() << "accepted time.value " << c.value << ", index " << c.index
+                          << ", deltaT " << c.deltaT;
+        } catch (const IoError& e) {
+            EXPECT_CONTAINS(e.message(), c.message);
+            EXPECT_EQ(e.where(), file.string());
+        }
+        EXPECT_EQ(time.value(), 0.0);
+        EXPECT_EQ(time.timeIndex(), 0);
+    }
+}
+
+TEST_F(TimeControl, TimesBeyondCountableWriteIntervalsAreRefused) {
+    auto e = timeError("endTime: 1e300\ndeltaT: 0.03\nwriteControl: runTime\nwriteInterval: 0.1\n");
+    ASSERT_TRUE(e);
+    EXPECT_CONTAINS(e->message(), "endTime 1e+300 s is more than 9e18 write intervals");
+    EXPECT_EQ(e->location().keyPath, "endTime");
+    // Counted in steps, a huge endTime is fine.
+    EXPECT_NO_THROW((void)makeTime("endTime: 1e300\ndeltaT: 0.03\nwriteInterval: 10\n"));
+    Time time = makeTime(adjustable);
+    EXPECT_THROW(time.setStart(1e300, 0), IoError);
+}
+
 TEST_F(TimeControl, RestartWithChangedWriteIntervalWritesOnNewMultiples) {
     // An unbroken run with writeInterval 0.1 saves its state at t = 0.4 ...
     Time first = makeTime(adjustable);
