@@ -62,20 +62,33 @@ std::string displayName(const fs::path& file, const IncludeRoots& roots) {
 
 /// Far more entries than any case dictionary has. Only YAML aliases of aliases get there: each
 /// `*name` stands for its anchor's whole block, so k nested levels of n aliases mean n^k
-/// entries to visit here and in every reader — a few lines of text that never finish loading.
+/// entries to visit in every walk over the dictionary — a few lines that never finish loading.
 constexpr std::size_t maxDictionaryEntries = 1'000'000;
 
+/// Count the entries of `node` with its aliases expanded, stopping as soon as `count` passes
+/// maxDictionaryEntries. Allocation-free, so that refusing a huge expansion is quick.
+void countEntries(const YAML::Node& node, std::size_t& count) {
+    if (++count > maxDictionaryEntries)
+        return;
+    if (node.IsMap()) {
+        for (const auto& kv : node) {
+            countEntries(kv.second, count);
+            if (count > maxDictionaryEntries)
+                return;
+        }
+    } else if (node.IsSequence()) {
+        for (const auto& element : node) {
+            countEntries(element, count);
+            if (count > maxDictionaryEntries)
+                return;
+        }
+    }
+}
+
 /// yaml-cpp keeps both entries of a repeated key and returns the first: refuse it instead, a
-/// value appended to override an earlier one would otherwise be ignored silently. Also refuses
-/// a dictionary that expands to more than maxDictionaryEntries entries.
+/// value appended to override an earlier one would otherwise be ignored silently.
 void checkDuplicateKeys(const YAML::Node& node, const std::string& display,
-                        const std::string& keyPath, std::size_t& visited) {
-    if (++visited > maxDictionaryEntries)
-        throw InputError(
-            fmt::format("the dictionary expands to more than {} entries", maxDictionaryEntries),
-            markLocation(node.Mark(), display, keyPath),
-            "aliases (*name) of blocks that contain aliases multiply: write the "
-            "entries out, or share a block through 'include:'");
+                        const std::string& keyPath) {
     if (node.IsMap()) {
         std::map<std::string, YAML::Mark> seen;
         for (const auto& kv : node) {
@@ -87,17 +100,25 @@ void checkDuplicateKeys(const YAML::Node& node, const std::string& display,
                                  markLocation(kv.first.Mark(), display, path),
                                  "keep one of the two entries");
             seen.emplace(key, kv.first.Mark());
-            checkDuplicateKeys(kv.second, display, path, visited);
+            checkDuplicateKeys(kv.second, display, path);
         }
     } else if (node.IsSequence()) {
         for (std::size_t i = 0; i < node.size(); ++i)
-            checkDuplicateKeys(node[i], display, fmt::format("{}[{}]", keyPath, i), visited);
+            checkDuplicateKeys(node[i], display, fmt::format("{}[{}]", keyPath, i));
     }
 }
 
-void checkDuplicateKeys(const YAML::Node& node, const std::string& display) {
-    std::size_t visited = 0;
-    checkDuplicateKeys(node, display, {}, visited);
+/// The checks every parsed file passes: a bounded size, then no duplicate keys.
+void checkParsed(const YAML::Node& node, const std::string& display) {
+    std::size_t count = 0;
+    countEntries(node, count);
+    if (count > maxDictionaryEntries)
+        throw InputError(
+            fmt::format("the dictionary expands to more than {} entries", maxDictionaryEntries),
+            markLocation(node.Mark(), display, {}),
+            "aliases (*name) of blocks that contain aliases multiply: write the "
+            "entries out, or share a block through 'include:'");
+    checkDuplicateKeys(node, display, {});
 }
 
 YAML::Node parseFile(const fs::path& file, const std::string& display, const InputLocation& from) {
@@ -110,7 +131,7 @@ YAML::Node parseFile(const fs::path& file, const std::string& display, const Inp
                          from, "give the path of a .yaml file");
     try {
         YAML::Node node = YAML::LoadFile(file.string());
-        checkDuplicateKeys(node, display);
+        checkParsed(node, display);
         return node;
     } catch (const YAML::ParserException& e) {
         throw InputError(fmt::format("YAML syntax error: {}", e.msg),
@@ -239,7 +260,7 @@ Dictionary Dictionary::fromString(const std::string& text, const std::string& na
     YAML::Node node;
     try {
         node = YAML::Load(text);
-        checkDuplicateKeys(node, name);
+        checkParsed(node, name);
     } catch (const YAML::ParserException& e) {
         throw InputError(fmt::format("YAML syntax error: {}", e.msg),
                          markLocation(e.mark, name, {}), "fix the YAML syntax at that line");
