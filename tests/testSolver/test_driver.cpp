@@ -181,7 +181,14 @@ void stopWithSignal(int sig) {
     writeCase(broken, o);
     const fs::path log = broken.dir() / "log.fvpRun";
     const int pid = startProcess(application("fvpRun"), {}, broken.dir(), log);
-    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    // Signal once the time loop runs (its handlers are installed then), not after a fixed
+    // delay: a slow start (a loaded machine, a sanitizer build) would otherwise get the signal
+    // before the handlers and die without writing.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (fileBytes(log).find("Starting time loop") == std::string::npos &&
+           std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
     kill(pid, sig);
     const int code = waitProcess(pid);
     const std::string out = fileBytes(log);
