@@ -525,15 +525,19 @@ void StateReader::fail(const std::string& what, const std::string& hint) const {
 }
 
 StateReader StateReader::read(const std::filesystem::path& file) {
+    return parse(readWholeFile(file), file);
+}
+
+StateReader StateReader::parse(std::vector<std::byte> data, const std::filesystem::path& file) {
     StateReader r;
     r.file_ = file;
-    r.data_ = readWholeFile(file);
+    r.data_ = std::move(data);
     const std::vector<std::byte>& d = r.data_;
     const std::size_t n = d.size();
 
-    // Magic.
+    // Magic. (An empty vector may have no storage: memcmp must not see its null pointer.)
     const std::size_t m = std::min(n, magic.size());
-    if (std::memcmp(d.data(), magic.data(), m) != 0)
+    if (m > 0 && std::memcmp(d.data(), magic.data(), m) != 0)
         r.fail("not an OpenFVP state file (wrong magic bytes)",
                "point the run at a state file written by OpenFVP; " + std::string(corruptHint));
     if (n < headerSize + checksumSize)
