@@ -11,6 +11,7 @@
 #include "libcore/io/StateFile.hpp"
 #include "libcore/io/TimeDirectories.hpp"
 #include "libcore/particles/ParticleSet.hpp"
+#include "libcore/util/Strings.hpp"
 #include "libcore/vtk/VtuWriter.hpp"
 
 #include <CLI/CLI.hpp>
