@@ -1,13 +1,14 @@
 // The catalogue of libfvp: every model this library registers is listed here.
 #include "libfvp/registerFvpModels.hpp"
 
+#include "libcore/selection/CaseDictionaries.hpp"
 #include "libcore/selection/Registry.hpp"
 #include "libfvp/functionObjects/ColumnHeight.hpp"
 #include "libfvp/functionObjects/FluidStatistics.hpp"
 #include "libfvp/functionObjects/PressureProbes.hpp"
 #include "libfvp/functionObjects/SurfaceElevation.hpp"
-#include "libfvp/functionObjects/VelocityProfile.hpp"
 #include "libfvp/functionObjects/SurgeFront.hpp"
+#include "libfvp/functionObjects/VelocityProfile.hpp"
 #include "libfvp/functionObjects/WallForces.hpp"
 #include "libfvp/kernel/FvpAsin.hpp"
 #include "libfvp/kernel/Kernel.hpp"
@@ -21,6 +22,7 @@
 #include "libfvp/preprocessing/FluidBlock.hpp"
 #include "libfvp/preprocessing/Plate.hpp"
 #include "libfvp/preprocessing/Tank.hpp"
+#include "libfvp/solver/FvpSettings.hpp"
 #include "libfvp/solver/FvpSolver.hpp"
 
 namespace fvp {
@@ -48,6 +50,16 @@ void registerFvpModels() {
 
     // The fluid solver module (family solver, METHOD §6).
     SolverModule::Factory::instance().add<FvpSolver>("fvpFlow");
+    // Its other two dictionaries (the properties file is the module's own schema), read by
+    // fvpFlow and by every coupled solver with a fluid.
+    auto& dictionaries = CaseDictionaries::instance();
+    dictionaries.add("system/fvpSchemes.yaml",
+                     "the fluid's discretisation (fvpFlow, fvpDemFlow; every entry optional)",
+                     &FvpSettings::schemesSchema);
+    dictionaries.add("system/fvpSolution.yaml",
+                     "the fluid's linear solvers and neighbour search (fvpFlow, fvpDemFlow; every "
+                     "entry optional)",
+                     &FvpSettings::solutionSchema);
 
     // Function objects (family functionObject) of the FVP fluid, reached through FvpProvider.
     auto& fluidFunctions = FunctionObject::Factory::instance();

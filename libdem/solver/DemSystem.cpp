@@ -264,6 +264,11 @@ void DemSystem::checkBodies(const ParticleSet& bodies) const {
 }
 
 void DemSystem::checkBodiesAgainstWalls(double t) const {
+    // Under checkCase (an active InputErrorCollector) checkSetup reports bodies in walls, every
+    // one and at a tighter tolerance; refusing the first here would hide the case's other
+    // problems behind it.
+    if (InputErrorCollector::active())
+        return;
     for (std::size_t w = 0; w < walls_.size(); ++w) {
         const Wall& wall = walls_[w];
         if (!wall.motion->present(t))

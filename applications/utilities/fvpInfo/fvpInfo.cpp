@@ -8,6 +8,7 @@
 //   fvpInfo --lib ./libmine.so ...  include a plugin's models
 #include "AppMain.hpp"
 
+#include "libcore/selection/CaseDictionaries.hpp"
 #include "libcore/selection/Plugins.hpp"
 #include "libcore/selection/Registry.hpp"
 #include "libcore/time/Time.hpp"
@@ -40,6 +41,11 @@ void printMarkdown() {
     std::cout << "## system/controlDict.yaml\n\n";
     fvp::Time::schema().describeMarkdown(std::cout);
     std::cout << "\n";
+    for (const auto& d : fvp::CaseDictionaries::instance().all()) {
+        std::cout << "## " << d.file << "\n\n" << d.description << " (" << d.origin << ")\n\n";
+        d.schema().describeMarkdown(std::cout);
+        std::cout << "\n";
+    }
     for (const auto& fam : reg.familyNames()) {
         const auto& f = reg.family(fam);
         std::cout << "## Family `" << fam << "`\n\n" << f.description << "\n\n";
@@ -92,6 +98,10 @@ int main(int argc, char** argv) {
             }
             std::cout << "\nsystem/controlDict.yaml:\n";
             fvp::Time::schema().describe(std::cout, "      ");
+            for (const auto& d : fvp::CaseDictionaries::instance().all()) {
+                std::cout << fmt::format("\n{} — {}:\n", d.file, d.description);
+                d.schema().describe(std::cout, "      ");
+            }
             return 0;
         }
         if (!reg.hasFamily(family))

@@ -1,6 +1,7 @@
 # Crash-safety case (killRestart.sh): the cylinderCollapse tutorial's contact law at
-# dt_DEM = 1e-5 s (cheaper); the plate goes at t = 0.02 s.
-deltaT: 1.0e-5
+# dt_DEM = 1e-6 s (the run must last long enough, about a second, to be killed mid-way on an idle
+# machine); the plate goes at t = 0.02 s.
+deltaT: 1.0e-6
 gravity: [0, -9.81]
 bodies:
   density: [2700]

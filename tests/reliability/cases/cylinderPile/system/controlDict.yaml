@@ -2,7 +2,7 @@
 # t = 0, written every 0.01 s so that kills often hit a write.
 solver: demFlow
 startFrom: latestTime
-endTime: 0.15
+endTime: 0.4
 deltaT: 1.0e-3
 maxDeltaT: 1.0e-3
 writeControl: adjustableRunTime
