@@ -102,8 +102,12 @@ void BoxPacking::generate(Scene& scene) const {
     long attempts = 0;
     while (placed < count_ && attempts < maxAttempts_) {
         ++attempts;
-        const Vector p(lo.x() + uniform() * (hi.x() - lo.x()),
-                       lo.y() + uniform() * (hi.y() - lo.y()));
+        // Two statements: the order of evaluation of constructor arguments is unspecified, and
+        // gcc and clang differ, which would give two packings for one seed. y is drawn first,
+        // as gcc did, so that packings made before keep their positions.
+        const double uy = uniform();
+        const double ux = uniform();
+        const Vector p(lo.x() + ux * (hi.x() - lo.x()), lo.y() + uy * (hi.y() - lo.y()));
         const auto c = cell(p);
         bool free = true;
         for (long dx = -1; dx <= 1 && free; ++dx)

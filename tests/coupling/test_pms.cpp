@@ -72,8 +72,10 @@ TEST(RigidProjection, ConservesLinearAndAngularMomentum) {
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> U(-1.0, 1.0);
     std::vector<Vector> u;
-    for (std::size_t i = 0; i < q.size(); ++i)
-        u.emplace_back(U(rng), U(rng));
+    for (std::size_t i = 0; i < q.size(); ++i) {
+        const double uy = U(rng); // sequenced (argument order is unspecified), gcc's order
+        u.emplace_back(U(rng), uy);
+    }
     const double m = 0.0027;
     const double I = bodyInertia(InertiaModel::Particles, q, m, D, dl);
     const RigidVelocity r = projectRigid(q, u, m, I, OmegaForm::Direct);
@@ -103,7 +105,8 @@ TEST(RigidProjection, IncrementalEqualsDirectForARigidStartField) {
     std::uniform_real_distribution<double> U(-0.1, 0.1);
     for (const Vector& qi : q) {
         uStart.push_back(ucStart + crossOmega(omegaStart, qi));
-        u.push_back(uStart.back() + Vector(U(rng), U(rng)));
+        const double uy = U(rng); // sequenced (argument order is unspecified), gcc's order
+        u.push_back(uStart.back() + Vector(U(rng), uy));
     }
     const double m = 0.0027;
     const double I = bodyInertia(InertiaModel::Particles, q, m, D, dl);

@@ -68,10 +68,13 @@ TEST(DemPiles, RestingPileLosesItsEnergyAndDoesNotCreep) {
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> kick(-0.1, 0.1);
     std::vector<Disc> discs;
-    for (int k = 0; k < 30; ++k)
+    for (int k = 0; k < 30; ++k) {
+        const double ky = kick(rng); // sequenced (argument order is unspecified), gcc's order
+        const double kx = kick(rng);
         discs.push_back(
             Disc{Vector(0.007 + 0.0115 * (k % 5) + 0.001 * ((k / 5) % 2), 0.006 + 0.011 * (k / 5)),
-                 D, Vector(kick(rng), kick(rng))});
+                 D, Vector(kx, ky)});
+    }
     DemSystem s(p, makeBodies(discs));
     const double potentialScale = 30 * s.fields().mass[0] * 9.81 * D;
     double t = 0.0;

@@ -35,9 +35,13 @@ std::vector<Disc> looseBox(int n, unsigned seed) {
     std::vector<Disc> discs;
     for (int k = 0; k < n; ++k) {
         const int row = k / 7, col = k % 7;
+        // Sequenced draws: argument evaluation order is unspecified (gcc and clang differ);
+        // y first, the order gcc used when the thresholds below were set.
+        const double ky = kick(rng);
+        const double kx = kick(rng);
         discs.push_back(Disc{Vector(0.01 + 0.0125 * col + 0.002 * (row % 2), 0.006 + 0.0115 * row),
                              0.0095 + 0.001 * static_cast<double>((k * 37) % 10) / 10.0,
-                             Vector(kick(rng), kick(rng))});
+                             Vector(kx, ky)});
     }
     return discs;
 }

@@ -302,8 +302,10 @@ TEST(FvpGenerators, OverlapSearchFindsTheFirstClosePair) {
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> u(-0.05, 0.05);
     std::vector<ParticleSpec> cloud(400);
-    for (auto& q : cloud)
-        q.position = Vector(u(rng), u(rng));
+    for (auto& q : cloud) {
+        const double y = u(rng); // sequenced (argument order is unspecified), gcc's order
+        q.position = Vector(u(rng), y);
+    }
     cloud.back().position = Vector(1e3, -1e3);
     for (double d : {1e-4, 1e-3, 3e-3}) {
         std::pair<long, long> brute{-1, -1};

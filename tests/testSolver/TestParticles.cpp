@@ -101,7 +101,10 @@ void TestParticles::solve(double t, double dt) {
     auto& x = particles_.get<Vector>(field::position);
     auto& u = particles_.get<Vector>(field::velocity);
     for (std::size_t i = 0; i < x.size(); ++i) {
-        u[i] += dt * gravity_ + kick_ * Vector(uniform(), uniform());
+        // Sequenced draws (argument order is unspecified; gcc evaluated y first).
+        const double ky = uniform();
+        const double kx = uniform();
+        u[i] += dt * gravity_ + kick_ * Vector(kx, ky);
         x[i] += dt * u[i];
         for (int d = 0; d < dim; ++d) {
             if (x[i][d] < boxMin_[d]) {

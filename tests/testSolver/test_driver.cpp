@@ -66,8 +66,11 @@ void writeCase(const TempCase& c, const CaseOptions& o, int nParticles = 50) {
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> uni(0.1, 0.9);
     for (int i = 0; i < nParticles; ++i) {
-        x[i] = Vector(uni(rng), uni(rng));
-        u[i] = Vector(uni(rng) - 0.5, uni(rng) - 0.5);
+        // Sequenced draws: argument evaluation order is unspecified (gcc and clang differ);
+        // second argument first, as gcc evaluated them.
+        const double x1 = uni(rng), x0 = uni(rng), u1 = uni(rng), u0 = uni(rng);
+        x[i] = Vector(x0, x1);
+        u[i] = Vector(u0 - 0.5, u1 - 0.5);
         type[i] = i % 3;
         id[i] = i;
     }
