@@ -143,9 +143,13 @@ FvpSystem::FvpSystem(FvpSettings settings, FluidState fluid, double maxDeltaT, T
       groups_(std::move(fluid.groups)), f_(std::make_unique<Fields>(Fields::add(particles_))),
       maxDeltaT_(maxDeltaT), timers_(timers),
       controller_(settings_.courant, settings_.recoverySteps, maxDeltaT) {
-    if (!(fluid.spacing > 0.0))
+    // Outside a nanometre to a kilometre the kernel's lattice sums under- or overflow, and no
+    // case is at such scales: a corrupted state, not a case (found by fuzzStateReader).
+    constexpr double minSpacing = 1e-9, maxSpacing = 1e3;
+    if (!(fluid.spacing >= minSpacing && fluid.spacing <= maxSpacing))
         throw IoError(
-            fmt::format("the particle spacing {} m of the state is not positive", fluid.spacing),
+            fmt::format("the particle spacing {} m of the state is outside [{:g}, {:g}] m",
+                        fluid.spacing, minSpacing, maxSpacing),
             "particles.spacing", "regenerate the case with particleGen");
     kernel_ = KernelFactory::instance().create(settings_.kernel, fluid.spacing);
     if (settings_.hasSurfaceKernel) {

@@ -605,6 +605,25 @@ TEST(FvpSystem, UnknownMotionGroupIsAnInputError) {
     }
 }
 
+TEST(FvpSystem, ASpacingTheKernelCannotRepresentIsAnIoError) {
+    // fuzzStateReader: a state with particles.spacing = 1e-300 made the kernel's lattice sum
+    // underflow to n0 = 0, an InternalError instead of a report on the file.
+    registerCoreModels();
+    registerFvpModels();
+    for (const double spacing : {0.0, -1e-3, 1e-300, 1e300, std::nan("")}) {
+        FluidState fluid = tinyFluid();
+        fluid.spacing = spacing;
+        try {
+            FvpSystem s(settingsFrom(""), std::move(fluid), maxDeltaT);
+            ADD_FAILURE() << "no error for the spacing " << spacing;
+        } catch (const IoError& e) {
+            const std::string m = e.paragraph();
+            EXPECT_NE(m.find("particles.spacing"), std::string::npos) << m;
+            EXPECT_NE(m.find("outside [1e-09, 1000] m"), std::string::npos) << m;
+        }
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // (e) periodic boundaries
 
