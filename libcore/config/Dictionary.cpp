@@ -65,21 +65,37 @@ std::string displayName(const fs::path& file, const IncludeRoots& roots) {
 /// entries to visit in every walk over the dictionary — a few lines that never finish loading.
 constexpr std::size_t maxDictionaryEntries = 1'000'000;
 
-/// Count the entries of `node` with its aliases expanded, stopping as soon as `count` passes
-/// maxDictionaryEntries. Allocation-free, so that refusing a huge expansion is quick.
-void countEntries(const YAML::Node& node, std::size_t& count) {
-    if (++count > maxDictionaryEntries)
+/// Deeper than any case dictionary nests. A YAML alias inside its own anchor's block
+/// (`a: &a [*a]`) makes yaml-cpp's node graph a cycle: every walk would recurse until the stack
+/// overflows (found by fuzzDictionary).
+constexpr int maxDictionaryDepth = 200;
+
+/// What a walk over the expanded entries found.
+struct EntryCount {
+    std::size_t entries = 0;
+    bool tooDeep = false;
+    bool stop() const { return entries > maxDictionaryEntries || tooDeep; }
+};
+
+/// Count the entries of `node` with its aliases expanded, stopping as soon as the count passes
+/// maxDictionaryEntries or the nesting maxDictionaryDepth. Allocation-free, so that refusing a
+/// huge expansion is quick.
+void countEntries(const YAML::Node& node, EntryCount& count, int depth = 0) {
+    ++count.entries;
+    if (depth > maxDictionaryDepth)
+        count.tooDeep = true;
+    if (count.stop())
         return;
     if (node.IsMap()) {
         for (const auto& kv : node) {
-            countEntries(kv.second, count);
-            if (count > maxDictionaryEntries)
+            countEntries(kv.second, count, depth + 1);
+            if (count.stop())
                 return;
         }
     } else if (node.IsSequence()) {
         for (const auto& element : node) {
-            countEntries(element, count);
-            if (count > maxDictionaryEntries)
+            countEntries(element, count, depth + 1);
+            if (count.stop())
                 return;
         }
     }
@@ -110,9 +126,15 @@ void checkDuplicateKeys(const YAML::Node& node, const std::string& display,
 
 /// The checks every parsed file passes: a bounded size, then no duplicate keys.
 void checkParsed(const YAML::Node& node, const std::string& display) {
-    std::size_t count = 0;
+    EntryCount count;
     countEntries(node, count);
-    if (count > maxDictionaryEntries)
+    if (count.tooDeep)
+        throw InputError(
+            fmt::format("the dictionary nests deeper than {} levels", maxDictionaryDepth),
+            markLocation(node.Mark(), display, {}),
+            "a YAML alias (*name) used inside the block of its own anchor (&name) refers to "
+            "itself without end: remove it or write the entries out");
+    if (count.entries > maxDictionaryEntries)
         throw InputError(
             fmt::format("the dictionary expands to more than {} entries", maxDictionaryEntries),
             markLocation(node.Mark(), display, {}),

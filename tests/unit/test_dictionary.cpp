@@ -221,6 +221,19 @@ TEST(DictionaryParse, AliasesThatMultiplyAreRefused) {
     EXPECT_CONTAINS(e->hint(), "aliases");
 }
 
+TEST(DictionaryParse, AnAliasInsideItsOwnAnchorIsRefused) {
+    // fuzzDictionary: `*l1` inside the block of `&l1` makes the node graph a cycle, and the
+    // walk over the entries overflowed the stack.
+    for (const char* text :
+         {"a: &a [x, *a]\n", "a: &a {b: *a}\n", "l0: &l0 [x, x]\nl1: &l1 [*l0, *l0, *l1, *l0]\n"}) {
+        auto e = inputErrorOf([&] { (void)parse(text); });
+        ASSERT_TRUE(e) << text;
+        EXPECT_CONTAINS(e->message(), "nests deeper than 200 levels");
+        EXPECT_EQ(e->location().file, "test.yaml");
+        EXPECT_CONTAINS(e->hint(), "refers to itself");
+    }
+}
+
 // -- locations ------------------------------------------------------------------------------------
 
 TEST(DictionaryLocation, KeysHaveOneBasedLineAndColumn) {
