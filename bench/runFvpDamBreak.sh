@@ -4,31 +4,35 @@
 # (dt = 1e-4 s), REPEAT runs each; for every linear solver of the pressure equation.
 # Reports particle-steps per second (median), the time split from the solver's profile
 # (neighbours, assembly, pressure solve, viscous solve, other) and the PPE iterations per solve,
-# as a Markdown table on stdout (docs/performance.md).
+# as a Markdown table on stdout (docs/performance.md). VISCOUS selects the solvers of the
+# implicit viscous system (default: the solver's default, jacobiCG), each to 1e-10 (METHOD §4.3).
 #
 #   bench/runFvpDamBreak.sh                         all spacings, iccg jacobiCG cholmod
 #   SPACINGS="0.002" SOLVERS=iccg THREADS="1 2" REPEAT=5 STEPS=200 bench/runFvpDamBreak.sh
+#   SPACINGS="0.001" SOLVERS=iccg VISCOUS="iccg jacobiCG" bench/runFvpDamBreak.sh
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${OPENFVP_BIN:-$root/build/bin}"
 SPACINGS=${SPACINGS:-"0.004 0.002 0.001"}
 SOLVERS=${SOLVERS:-"iccg jacobiCG cholmod"}
+VISCOUS=${VISCOUS:-"jacobiCG"}
 THREADS=${THREADS:-"1"}
 REPEAT=${REPEAT:-5}
 STEPS=${STEPS:-200}
 work=$(mktemp -d /tmp/openfvp-bench-XXXXXX)
 trap 'rm -rf "$work"' EXIT
 
-echo "| dl [mm] | particles | solver | threads | particle-steps/s (median of $REPEAT) | neighbours | assembly | pressure solve | viscous solve | other | PPE iterations per solve |"
-echo "|---|---|---|---|---|---|---|---|---|---|---|"
+echo "| dl [mm] | particles | solver | viscous solver | threads | particle-steps/s (median of $REPEAT) | neighbours | assembly | pressure solve | viscous solve | other | PPE iterations per solve | viscous iterations per solve |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 for dl in $SPACINGS; do
     for solver in $SOLVERS; do
+      for viscous in $VISCOUS; do
         for th in $THREADS; do
             c="$work/case"
             rm -rf "$c"
             cp -r "$root/bench/fvpDamBreak" "$c"
             sed -i "s/@DL@/$dl/" "$c/system/particleGenDict.yaml"
-            sed -i "s/@SOLVER@/$solver/" "$c/system/fvpSolution.yaml"
+            sed -i "s/@SOLVER@/$solver/; s/@VISCOUS@/$viscous/g" "$c/system/fvpSolution.yaml"
             sed -i "s/@END@/$(awk -v s="$STEPS" 'BEGIN{printf "%.10g", s*1e-4}')/" "$c/system/controlDict.yaml"
             "$bin/particleGen" -c "$c" > "$c/log.particleGen"
             rates=() ; logs=()
@@ -38,10 +42,10 @@ for dl in $SPACINGS; do
                 rates+=("$(sed -n 's/.*(\([0-9.e+]*\) particle-steps per second).*/\1/p' "$c/log.$r")")
                 logs+=("$c/log.$r")
             done
-            /usr/bin/python3 - "$dl" "$solver" "$th" "${logs[@]}" <<'PY'
+            /usr/bin/python3 - "$dl" "$solver" "$viscous" "$th" "${logs[@]}" <<'PY'
 import re, statistics, sys
-dl, solver, th, logs = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
-rates, splits, iters, n = [], [], [], 0
+dl, solver, viscous, th, logs = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5:]
+rates, splits, iters, viters, n = [], [], [], [], 0
 for path in logs:
     text = open(path).read()
     rates.append(float(re.search(r"\(([0-9.e+]+) particle-steps per second\)", text).group(1)))
@@ -54,12 +58,15 @@ for path in logs:
                    prof.get("pressure solve", 0) / total, prof.get("viscous solve", 0) / total, other / total])
     for m in re.finditer(r"iters ([0-9/]+) res", text):
         iters += [int(x) for x in m.group(1).split("/")]
+    # "visc iters" is the sum over the correctors' x and y solves of a step.
+    viters += [int(m.group(1)) / 6.0 for m in re.finditer(r"visc iters (\d+)", text)]
 k = rates.index(statistics.median_high(rates))
 s = splits[k]
-print(f"| {1000 * float(dl):g} | {n} | {solver} | {th} | {statistics.median(rates):.3g} | "
+print(f"| {1000 * float(dl):g} | {n} | {solver} | {viscous} | {th} | {statistics.median(rates):.3g} | "
       + " | ".join(f"{100 * v:.0f} %" for v in s)
-      + f" | {statistics.mean(iters):.1f} |")
+      + f" | {statistics.mean(iters):.1f} | {statistics.mean(viters):.1f} |")
 PY
         done
+      done
     done
 done

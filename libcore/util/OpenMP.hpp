@@ -12,8 +12,11 @@
 
 namespace fvp {
 
-/// Loops shorter than this run on one thread.
-inline constexpr long defaultParallelLoopThreshold = 4096;
+/// Loops shorter than this run on one thread. Measured on the 2-core machine (6-layer
+/// damBreakCylinders at dl = 2 mm, 3149 particles, 1680 PPE unknowns, 500 steps, 2 threads):
+/// 4.96 s at 256, 4.99 s at 1024, 5.6 s at 2000 and 6.5 s at 4096 (= 1 thread). On a machine
+/// shared by several runs, give each OMP_NUM_THREADS=1 (docs/performance.md).
+inline constexpr long defaultParallelLoopThreshold = 1024;
 
 /// The environment variable OPENFVP_PARALLEL_THRESHOLD (a positive integer), or 0 when it is
 /// not set (or not a positive integer). When set it replaces every loop threshold, this one and

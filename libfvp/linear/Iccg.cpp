@@ -1,6 +1,7 @@
 #include "libfvp/linear/Iccg.hpp"
 
 #include "libcore/error/Error.hpp"
+#include "libcore/util/OpenMP.hpp"
 
 #include <fmt/format.h>
 
@@ -10,7 +11,15 @@
 namespace fvp::linearSolvers {
 
 ParameterSchema Iccg::schema() {
-    return linear::SolverControls::schema("IC(0)-preconditioned conjugate gradient (ICCG)", true);
+    ParameterSchema s =
+        linear::SolverControls::schema("IC(0)-preconditioned conjugate gradient (ICCG)", true);
+    s.integer("blocks")
+        .defaultValue(1)
+        .min(1.0)
+        .max(static_cast<double>(maxBlocks))
+        .doc("diagonal blocks of the factorisation (block-Jacobi IC(0)), factorised and applied "
+             "in parallel; results depend on this number, never on the thread count");
+    return s;
 }
 
 std::string Iccg::description() {
@@ -19,7 +28,8 @@ std::string Iccg::description() {
 }
 
 Iccg::Iccg(const ModelChoice& choice)
-    : LinearSolver(choice), controls_(linear::SolverControls::read(choice, true)) {}
+    : LinearSolver(choice), controls_(linear::SolverControls::read(choice, true)),
+      blocks_(choice.coeffs ? choice.coeffs->integer("blocks") : 1) {}
 
 void Iccg::setMatrix(const SparseMatrix& A) {
     A_ = nullptr;
@@ -30,12 +40,27 @@ void Iccg::setMatrix(const SparseMatrix& A) {
     const StorageIndex* outer = A.outerIndexPtr();
     const StorageIndex* inner = A.innerIndexPtr();
 
+    // Contiguous row blocks of (almost) equal size; couplings between blocks are dropped from
+    // the factor, so that each block is factorised and substituted on its own.
+    const std::size_t nBlocks =
+        std::max<std::size_t>(1, std::min(static_cast<std::size_t>(blocks_), n));
+    blockStart_.resize(nBlocks + 1);
+    for (std::size_t b = 0; b <= nBlocks; ++b)
+        blockStart_[b] = static_cast<StorageIndex>(b * n / nBlocks);
+    rowBlock_.resize(n);
+    for (std::size_t b = 0; b < nBlocks; ++b)
+        std::fill(rowBlock_.begin() + blockStart_[b], rowBlock_.begin() + blockStart_[b + 1],
+                  static_cast<StorageIndex>(b));
+    const auto inFactor = [&](std::size_t i, std::size_t j) {
+        return i >= j && rowBlock_[i] == rowBlock_[j];
+    };
+
     // Lower triangle of A in compressed rows: count, prefix sum, fill in column order (so every
     // row comes out in ascending column order, its diagonal last).
     rowStart_.assign(n + 1, 0);
     for (std::size_t j = 0; j < n; ++j)
         for (StorageIndex p = outer[j]; p < outer[j + 1]; ++p)
-            if (static_cast<std::size_t>(inner[p]) >= j)
+            if (inFactor(static_cast<std::size_t>(inner[p]), j))
                 ++rowStart_[static_cast<std::size_t>(inner[p]) + 1];
     for (std::size_t i = 0; i < n; ++i)
         rowStart_[i + 1] += rowStart_[i];
@@ -47,7 +72,7 @@ void Iccg::setMatrix(const SparseMatrix& A) {
     for (std::size_t j = 0; j < n; ++j)
         for (StorageIndex p = outer[j]; p < outer[j + 1]; ++p) {
             const auto i = static_cast<std::size_t>(inner[p]);
-            if (i < j)
+            if (!inFactor(i, j))
                 continue;
             const auto at = static_cast<std::size_t>(cursor_[i]++);
             col_[at] = static_cast<StorageIndex>(j);
@@ -84,11 +109,29 @@ void Iccg::setMatrix(const SparseMatrix& A) {
 }
 
 bool Iccg::factorise(double alpha) {
-    const std::size_t n = invDiag_.size();
     std::copy(lowerA_.begin(), lowerA_.end(), val_.begin());
     std::fill(mark_.begin(), mark_.end(), StorageIndex(-1));
+    const std::size_t nBlocks = blockStart_.size() - 1;
+    failedInBlock_.assign(nBlocks, -1);
+    // Blocks touch disjoint rows and columns of val_, invDiag_, mark_ and pos_.
+    const bool fvpParallel = nBlocks > 1 && useThreads(static_cast<long>(invDiag_.size()));
+    FVP_OMP_PARALLEL_FOR
+    for (long b = 0; b < static_cast<long>(nBlocks); ++b)
+        failedInBlock_[static_cast<std::size_t>(b)] =
+            factoriseRows(alpha, static_cast<std::size_t>(blockStart_[static_cast<std::size_t>(b)]),
+                          static_cast<std::size_t>(blockStart_[static_cast<std::size_t>(b) + 1]));
+    failedRow_ = -1;
+    for (const long row : failedInBlock_) // the first failure in row order
+        if (row >= 0) {
+            failedRow_ = row;
+            return false;
+        }
+    return true;
+}
+
+long Iccg::factoriseRows(double alpha, std::size_t first, std::size_t last) {
     const double scale = 1.0 + alpha;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = first; i < last; ++i) {
         const auto begin = static_cast<std::size_t>(rowStart_[i]);
         const auto diag = static_cast<std::size_t>(rowStart_[i + 1]) - 1;
         // Where row i keeps column m (for the intersections with the rows k < i).
@@ -110,26 +153,33 @@ bool Iccg::factorise(double alpha) {
             val_[e] = lik;
             d -= lik * lik;
         }
-        if (!(d > 0.0) || !std::isfinite(d)) {
-            failedRow_ = static_cast<long>(i);
-            return false;
-        }
+        if (!(d > 0.0) || !std::isfinite(d))
+            return static_cast<long>(i);
         val_[diag] = std::sqrt(d);
         invDiag_[i] = 1.0 / val_[diag];
     }
-    failedRow_ = -1;
-    return true;
+    return -1;
 }
 
 void Iccg::Ic0::apply(const DenseVector& r, DenseVector& z) const {
-    const std::size_t n = s_.invDiag_.size();
+    const auto& start = s_.blockStart_;
+    const std::size_t nBlocks = start.size() - 1;
+    const bool fvpParallel = nBlocks > 1 && useThreads(static_cast<long>(s_.invDiag_.size()));
+    FVP_OMP_PARALLEL_FOR
+    for (long b = 0; b < static_cast<long>(nBlocks); ++b)
+        substitute(r, z, static_cast<std::size_t>(start[static_cast<std::size_t>(b)]),
+                   static_cast<std::size_t>(start[static_cast<std::size_t>(b) + 1]));
+}
+
+void Iccg::Ic0::substitute(const DenseVector& r, DenseVector& z, std::size_t first,
+                           std::size_t last) const {
     const StorageIndex* rs = s_.rowStart_.data();
     const StorageIndex* col = s_.col_.data();
     const double* val = s_.val_.data();
     const double* inv = s_.invDiag_.data();
     double* y = z.data();
-    // L y = r (rows in ascending order).
-    for (std::size_t i = 0; i < n; ++i) {
+    // L y = r (rows in ascending order; a block's rows reference only its own columns).
+    for (std::size_t i = first; i < last; ++i) {
         double s = r[static_cast<Eigen::Index>(i)];
         const auto end = static_cast<std::size_t>(rs[i + 1]) - 1;
         for (auto e = static_cast<std::size_t>(rs[i]); e < end; ++e)
@@ -137,7 +187,7 @@ void Iccg::Ic0::apply(const DenseVector& r, DenseVector& z) const {
         y[i] = s * inv[i];
     }
     // L^T z = y, in place (rows in descending order, column-oriented on L^T).
-    for (std::size_t i = n; i-- > 0;) {
+    for (std::size_t i = last; i-- > first;) {
         const double zi = y[i] * inv[i];
         y[i] = zi;
         const auto end = static_cast<std::size_t>(rs[i + 1]) - 1;

@@ -18,10 +18,16 @@
 //   last factorisation (0: none needed), shiftCount() how many factorisations needed one. A
 //   diagonal entry a_ii <= 0 cannot be shifted away: NumericalError naming the row.
 //
+//   blocks = B > 1 (block-Jacobi IC(0)): the rows are cut into B contiguous blocks of equal
+//   size and the entries of A that couple two blocks are left out of the factor, so that
+//   M = blockdiag(L_b L_b^T). Each block is factorised and substituted on its own, the blocks in
+//   parallel. CG still solves A x = b; the preconditioner is weaker at the cuts (a few more
+//   iterations). The blocks depend on B only, never on the thread count.
+//
 //   solve(b, x): preconditioned CG from the initial guess x (linear::preconditionedCg), with
-//   M^-1 r = L^-T L^-1 r by a forward and a backward substitution. Everything is serial in a
-//   fixed order: x is bitwise the same for any OpenMP thread count. The true relative residual
-//   ||b - A x||_2 / ||b||_2 is reported.
+//   M^-1 r = L^-T L^-1 r by a forward and a backward substitution. Every row is computed in a
+//   fixed order by one thread: x is bitwise the same for any OpenMP thread count. The true
+//   relative residual ||b - A x||_2 / ||b||_2 is reported.
 //
 //   Cost: the factorisation is O(sum_i sum_{k in row i} (len_i + len_k)); one iteration is one
 //   product with A, two triangular solves and three inner products, O(nnz(A)).
@@ -29,16 +35,19 @@
 // Usage (system/fvpSolution.yaml)
 //     pressure:
 //       type: iccg
-//       iccg: { tolerance: 1e-9, maxIterations: 2000 }
+//       iccg: { tolerance: 1e-9, maxIterations: 2000, blocks: 1 }
 //
 // Parameters
 //     tolerance      -  default 1e-9, in (0, 1)  relative residual ||b - A x||_2 / ||b||_2
 //     maxIterations  -  default 2000, >= 1       CG iterations before non-convergence is reported
+//     blocks         -  default 1, 1..64         diagonal blocks of the factor (parallel)
 //
 // References
 //   J. A. Meijerink, H. A. van der Vorst, Math. Comp. 31 (1977) 148-162 (IC(0), M-matrices).
 //   T. A. Manteuffel, Math. Comp. 34 (1980) 473-497 (shifted incomplete Cholesky).
 //   M. R. Hestenes, E. Stiefel, J. Res. Nat. Bur. Standards 49 (1952) 409-436 (CG).
+//   Y. Saad, Iterative Methods for Sparse Linear Systems, 2nd ed., SIAM (2003), §12.2
+//   (block-Jacobi preconditioners).
 //   S. Zhang et al., J. Comput. Phys. 228 (2009) 2552-2565 (ICCG for the PPE).
 #pragma once
 
@@ -61,6 +70,8 @@ public:
     /// Retries before giving up (alpha = 1e-3 * 2^59 ~ 6e14 makes any matrix with a positive
     /// diagonal strictly diagonally dominant long before).
     static constexpr int maxShiftRetries = 60;
+    /// Most diagonal blocks of the factor (far more than the cores of the machines in view).
+    static constexpr long maxBlocks = 64;
 
     static ParameterSchema schema();
     static std::string description();
@@ -86,11 +97,16 @@ private:
         void apply(const DenseVector& r, DenseVector& z) const override;
 
     private:
+        /// Forward and backward substitution of the rows [first, last) of one block.
+        void substitute(const DenseVector& r, DenseVector& z, std::size_t first,
+                        std::size_t last) const;
         const Iccg& s_;
     };
 
     /// Factorise A + alpha diag(A) into val_; false (and failedRow_) at the first pivot <= 0.
     bool factorise(double alpha);
+    /// Factorise the rows [first, last) of one block; the first row with a pivot <= 0, or -1.
+    long factoriseRows(double alpha, std::size_t first, std::size_t last);
 
     linear::SolverControls controls_;
     const SparseMatrix* A_ = nullptr;
@@ -100,6 +116,10 @@ private:
     std::vector<double> val_;     ///< values of L
     std::vector<double> invDiag_; ///< 1 / L_ii
     std::vector<StorageIndex> mark_, pos_, cursor_;
+    long blocks_ = 1;                      ///< the 'blocks' parameter
+    std::vector<StorageIndex> blockStart_; ///< first row of each block, then n
+    std::vector<StorageIndex> rowBlock_;   ///< block of each row
+    std::vector<long> failedInBlock_;      ///< per block: first row with a pivot <= 0, or -1
     long failedRow_ = -1;
     double lastShift_ = 0.0;
     long shiftCount_ = 0;

@@ -2,6 +2,7 @@
 
 #include "libcore/config/Dictionary.hpp"
 #include "libcore/error/Error.hpp"
+#include "libcore/util/OpenMP.hpp"
 
 #include <fmt/format.h>
 
@@ -120,17 +121,23 @@ double norm(const DenseVector& v) {
 }
 
 void multiply(const SparseMatrix& A, const DenseVector& x, DenseVector& y) {
+    // A is symmetric in full storage: row i of A is its column i, so y_i is a gather over the
+    // column. Each y_i is summed by one thread in a fixed order, whatever the thread count.
+    const Eigen::Index n = A.outerSize();
     if (y.size() != A.rows())
         y.resize(A.rows());
-    y.setZero();
     const double* v = A.valuePtr();
     const auto* outer = A.outerIndexPtr();
     const auto* inner = A.innerIndexPtr();
+    const double* in = x.data();
     double* out = y.data();
-    for (Eigen::Index j = 0; j < A.outerSize(); ++j) {
-        const double xj = x[j];
-        for (auto p = outer[j]; p < outer[j + 1]; ++p)
-            out[inner[p]] += v[p] * xj;
+    const bool fvpParallel = useThreads(static_cast<long>(n));
+    FVP_OMP_PARALLEL_FOR
+    for (Eigen::Index i = 0; i < n; ++i) {
+        double s = 0.0;
+        for (auto p = outer[i]; p < outer[i + 1]; ++p)
+            s += v[p] * in[inner[p]];
+        out[i] = s;
     }
 }
 
@@ -166,7 +173,8 @@ LinearSolveReport preconditionedCg(const SparseMatrix& A, const DenseVector& b, 
     DenseVector& q = w.q;
 
     const double target = tolerance * bNorm;
-    double rNorm = residual(A, b, x, r); // true residual
+    const bool fvpParallel = useThreads(static_cast<long>(n)); // the element-wise updates
+    double rNorm = residual(A, b, x, r);                       // true residual
     bool rIsTrue = true;
     long it = 0;
     if (std::isfinite(rNorm) && rNorm > target) {
@@ -181,6 +189,7 @@ LinearSolveReport preconditionedCg(const SparseMatrix& A, const DenseVector& b, 
             if (!(pq > 0.0) || !std::isfinite(pq))
                 break; // A is not positive definite along p
             const double alpha = rz / pq;
+            FVP_OMP_PARALLEL_FOR
             for (Eigen::Index i = 0; i < n; ++i) {
                 x[i] += alpha * p[i];
                 r[i] -= alpha * q[i];
@@ -205,6 +214,7 @@ LinearSolveReport preconditionedCg(const SparseMatrix& A, const DenseVector& b, 
             const double rzNew = dot(r, z);
             const double beta = rzNew / rz;
             rz = rzNew;
+            FVP_OMP_PARALLEL_FOR
             for (Eigen::Index i = 0; i < n; ++i)
                 p[i] = z[i] + beta * p[i];
         }

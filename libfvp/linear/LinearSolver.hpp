@@ -127,7 +127,9 @@ void prepareSolve(const SparseMatrix* A, const DenseVector& b, DenseVector& x,
 double dot(const DenseVector& a, const DenseVector& b);
 /// ||v||_2 with dot().
 double norm(const DenseVector& v);
-/// y = A x (serial, column order; y is resized only if its size differs).
+/// y = A x for a symmetric A in full storage (the FVP systems), as a gather over A's columns:
+/// threaded above the loop threshold, each y_i summed in a fixed order (bitwise the same for any
+/// thread count); y is resized only if its size differs.
 void multiply(const SparseMatrix& A, const DenseVector& x, DenseVector& y);
 /// r = b - A x; returns ||r||_2.
 double residual(const SparseMatrix& A, const DenseVector& b, const DenseVector& x, DenseVector& r);

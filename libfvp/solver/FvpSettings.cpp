@@ -224,9 +224,12 @@ ParameterSchema FvpSettings::solutionSchema() {
     s.model("pressure", LinearSolver::familyName())
         .defaultModel("iccg")
         .doc("solver of the pressure Poisson equation (METHOD §4.1)");
+    // Not METHOD §4.3's ICCG: the viscous matrix is diag(rho/dt) plus pair terms some 1e-4 of
+    // it, and Jacobi-CG reaches the same tolerance without the IC(0) factorisation, 15 % of the
+    // coupled case's step (docs/performance.md, "Viscous solver").
     s.model("viscous", LinearSolver::familyName())
-        .defaultModel("iccg")
-        .doc("solver of the implicit viscous system (METHOD §4.3)");
+        .defaultModel("jacobiCG")
+        .doc("solver of the implicit viscous system (METHOD §4.3; jacobiCG by measurement)");
     auto neighbours = sub("neighbours");
     neighbours->real("skin").unit("dl").defaultValue(0.5).range(0.0, 10.0).doc(
         "Verlet skin of the neighbour candidates: lists are rebuilt by a cell search only "

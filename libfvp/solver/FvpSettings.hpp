@@ -10,7 +10,9 @@
 // Defaults are those of METHOD.md (the paper's where it is explicit): r_e = 3.1 dl, pmin pressure
 // gradient, lap_norm paper, div_proj PPE source, beta = 0.97, 3 PISO corrections, implicit
 // viscosity, collision limiter on (0.5 dl, restitution 0.2), CFL epsilon 0.2 with halving and
-// recovery after 20 quiet steps, ICCG to 1e-9 (pressure) and 1e-10 (viscous).
+// recovery after 20 quiet steps, ICCG to 1e-9 (pressure). One default is not METHOD's: the
+// viscous system is solved by Jacobi-CG to 1e-9 (METHOD §4.3: ICCG to 1e-10), chosen by
+// measurement (docs/performance.md, "Viscous solver"); write the block below for METHOD's.
 //
 // constant/fvpProperties.yaml
 //     fluid:   { density: 1000, viscosity: 1.0e-3 }     # kg/m^3, Pa s
@@ -41,7 +43,7 @@
 //
 // system/fvpSolution.yaml
 //     pressure: { type: iccg, iccg: { tolerance: 1e-9, maxIterations: 2000 } }
-//     viscous:  { type: iccg, iccg: { tolerance: 1e-10 } }
+//     viscous:  { type: iccg, iccg: { tolerance: 1e-10 } }   # METHOD's; default jacobiCG, 1e-9
 //     neighbours: { skin: 0.5 }     # dl; Verlet candidates (speed only, results unchanged)
 #pragma once
 

@@ -1,6 +1,7 @@
 #include "libfvp/solver/SparseAssembly.hpp"
 
 #include "libcore/error/Error.hpp"
+#include "libcore/util/OpenMP.hpp"
 
 namespace fvp {
 
@@ -27,7 +28,8 @@ void assembleSymmetric(const NeighbourList& nl, const UnknownMap& map, std::span
     const auto offsets = nl.offsets();
     const auto indices = nl.indices();
     std::vector<int> counts(static_cast<std::size_t>(m) + 1, 0);
-#pragma omp parallel for schedule(static) if (m > 4096)
+    const bool fvpParallel = useThreads(m);
+    FVP_OMP_PARALLEL_FOR
     for (int r = 0; r < m; ++r) {
         const Label i = map.particle(r);
         int c = 1; // the diagonal
@@ -46,7 +48,7 @@ void assembleSymmetric(const NeighbourList& nl, const UnknownMap& map, std::span
     double* value = A.valuePtr();
     for (int r = 0; r <= m; ++r)
         outer[r] = counts[static_cast<std::size_t>(r)];
-#pragma omp parallel for schedule(static) if (m > 4096)
+    FVP_OMP_PARALLEL_FOR
     for (int r = 0; r < m; ++r) {
         const Label i = map.particle(r);
         int pos = outer[r];

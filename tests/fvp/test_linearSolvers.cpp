@@ -474,6 +474,106 @@ TEST(FvpIccg, ConvergesFasterThanJacobiOnThePoissonProblem) {
     EXPECT_LT(2 * itIccg, itJacobi) << "iccg " << itIccg << ", jacobiCG " << itJacobi;
 }
 
+/// iccg with `blocks` diagonal blocks, from a model block as a case writes it.
+std::unique_ptr<linearSolvers::Iccg> makeBlockIccg(long blocks, double tolerance = 1.0e-9) {
+    registerFvpModels();
+    ParameterSchema s("fvpSolution");
+    s.model("pressure", "fvpLinearSolver").required().doc("pressure solver");
+    const std::string yaml = fmt::format(
+        "pressure: {{type: iccg, iccg: {{tolerance: {:.17g}, blocks: {}}}}}\n", tolerance, blocks);
+    const ParameterValues p = s.read(Dictionary::fromString(yaml, "fvpSolution.yaml"));
+    auto solver = LinearSolverFactory::instance().create(p.model("pressure"));
+    auto* raw = dynamic_cast<linearSolvers::Iccg*>(solver.get());
+    EXPECT_NE(raw, nullptr);
+    solver.release();
+    return std::unique_ptr<linearSolvers::Iccg>(raw);
+}
+
+TEST(FvpIccg, BlockFactorIsTheIc0OfEachDiagonalBlock) {
+    // blocks = 3 on 180 rows: rows [0, 60), [60, 120), [120, 180); the entries that couple two
+    // blocks are not in the factor, and L L^T = A on the pattern of the blocks.
+    const SparseMatrix A = irregularMMatrix(15, 12);
+    const auto s = makeBlockIccg(3);
+    s->setMatrix(A);
+    const auto blockOf = [](Eigen::Index i) { return i / 60; };
+    const auto L = s->factor();
+    const SparseMatrix Ls = L;
+    const SparseMatrix LLt = Ls * SparseMatrix(Ls.transpose());
+    const double scale = A.coeffs().cwiseAbs().maxCoeff();
+    long dropped = 0;
+    for (Eigen::Index j = 0; j < A.outerSize(); ++j)
+        for (SparseMatrix::InnerIterator it(A, j); it; ++it) {
+            if (it.row() < it.col())
+                continue;
+            const bool kept = blockOf(it.row()) == blockOf(it.col());
+            EXPECT_EQ(Ls.coeff(it.row(), it.col()) != 0.0, kept)
+                << "(" << it.row() << ", " << it.col() << ")";
+            if (kept)
+                EXPECT_NEAR(LLt.coeff(it.row(), it.col()), it.value(), 1e-13 * scale);
+            else
+                ++dropped;
+        }
+    EXPECT_GT(dropped, 10); // the cuts are where the grid rows 4 | 5 and 8 | 9 meet
+    // L L^T is block diagonal: nothing between row i and the same place in the next block.
+    for (Eigen::Index i = 0; i < L.rows(); ++i)
+        EXPECT_EQ(LLt.coeff(i, (i + 60) % 180), 0.0);
+}
+
+TEST(FvpIccg, BlocksSolveTheSameSystemForAnyThreadCount) {
+    // Block-Jacobi IC(0) preconditions, it does not change the system: every block count
+    // reaches the tolerance and the known solution, with a few more iterations than one
+    // block, and each is bitwise the same on 1, 2 and 4 threads.
+    const SparseMatrix A = poisson(100, 100);
+    const DenseVector xStar = knownSolution(A.rows());
+    const DenseVector b = A * xStar;
+    long oneBlock = 0;
+    for (const long blocks : {1L, 2L, 4L, 64L}) {
+        std::vector<DenseVector> x;
+        std::vector<long> iterations;
+#ifdef _OPENMP
+        const int saved = omp_get_max_threads();
+        for (const int t : {1, 2, 4}) {
+            omp_set_num_threads(t);
+#else
+        for (int t = 0; t < 1; ++t) {
+#endif
+            const auto s = makeBlockIccg(blocks);
+            s->setMatrix(A);
+            x.emplace_back();
+            const LinearSolveReport r = s->solve(b, x.back());
+            EXPECT_TRUE(r.converged) << blocks << " blocks";
+            EXPECT_LE(trueResidual(A, b, x.back()), 1e-9) << blocks << " blocks";
+            iterations.push_back(r.iterations);
+        }
+#ifdef _OPENMP
+        omp_set_num_threads(saved);
+#endif
+        for (std::size_t k = 1; k < x.size(); ++k) {
+            EXPECT_TRUE(bitwiseEqual(x[0], x[k])) << blocks << " blocks, run " << k;
+            EXPECT_EQ(iterations[0], iterations[k]);
+        }
+        EXPECT_LT((x[0] - xStar).norm() / xStar.norm(), 1e-6) << blocks << " blocks";
+        if (blocks == 1)
+            oneBlock = iterations[0];
+        else
+            EXPECT_GE(iterations[0], oneBlock) << blocks << " blocks";
+        if (blocks == 2)
+            EXPECT_LE(iterations[0], oneBlock * 4 / 3) << "2 blocks: one cut (111 against 88)";
+    }
+}
+
+TEST(FvpIccg, MoreBlocksThanRowsIsOneRowPerBlock) {
+    // Three rows and 64 blocks: each row its own block, M = diag(A), which CG still solves with.
+    const SparseMatrix A = poisson(3, 1);
+    const auto s = makeBlockIccg(64, 1e-12);
+    s->setMatrix(A);
+    EXPECT_EQ(s->factor().nonZeros(), 3);
+    const DenseVector xStar = knownSolution(A.rows());
+    DenseVector x;
+    EXPECT_TRUE(s->solve(A * xStar, x).converged);
+    EXPECT_LT((x - xStar).norm() / xStar.norm(), 1e-10);
+}
+
 TEST(FvpIccg, NonPositivePivotIsShiftedAndCounted) {
     const auto s = makeIccg();
     const SparseMatrix indefinite = poisson(10, 10, 0.5);

@@ -1,2 +1,2 @@
 pressure: { type: @SOLVER@ }
-viscous: { type: iccg, iccg: { tolerance: 1.0e-10 } }
+viscous: { type: @VISCOUS@, @VISCOUS@: { tolerance: 1.0e-10 } }
