@@ -27,7 +27,6 @@ echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 for dl in $SPACINGS; do
     for solver in $SOLVERS; do
       for viscous in $VISCOUS; do
-        for th in $THREADS; do
             c="$work/case"
             rm -rf "$c"
             cp -r "$root/bench/fvpDamBreak" "$c"
@@ -35,13 +34,18 @@ for dl in $SPACINGS; do
             sed -i "s/@SOLVER@/$solver/; s/@VISCOUS@/$viscous/g" "$c/system/fvpSolution.yaml"
             sed -i "s/@END@/$(awk -v s="$STEPS" 'BEGIN{printf "%.10g", s*1e-4}')/" "$c/system/controlDict.yaml"
             "$bin/particleGen" -c "$c" > "$c/log.particleGen"
-            rates=() ; logs=()
+            # Repetitions outermost: the thread counts alternate, so that a change of the
+            # machine's speed during the runs (15-35 % seen on this VM) hits them alike and
+            # their ratio stays right.
             for r in $(seq "$REPEAT"); do
-                rm -rf "$c"/0.* "$c/postProcessing"
-                OMP_NUM_THREADS=$th "$bin/fvpFlow" -c "$c" > "$c/log.$r" 2>&1
-                rates+=("$(sed -n 's/.*(\([0-9.e+]*\) particle-steps per second).*/\1/p' "$c/log.$r")")
-                logs+=("$c/log.$r")
+                for th in $THREADS; do
+                    rm -rf "$c"/0.* "$c/postProcessing"
+                    OMP_NUM_THREADS=$th "$bin/fvpFlow" -c "$c" > "$c/log.$th.$r" 2>&1
+                done
             done
+        for th in $THREADS; do
+            logs=()
+            for r in $(seq "$REPEAT"); do logs+=("$c/log.$th.$r"); done
             /usr/bin/python3 - "$dl" "$solver" "$viscous" "$th" "${logs[@]}" <<'PY'
 import re, statistics, sys
 dl, solver, viscous, th, logs = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5:]
