@@ -6,19 +6,24 @@
 # (neighbours, assembly, pressure solve, viscous solve, other) and the PPE iterations per solve,
 # as a Markdown table on stdout (docs/performance.md). VISCOUS selects the solvers of the
 # implicit viscous system (default: the solver's default, jacobiCG), each to 1e-10 (METHOD §4.3).
+# BLOCKS gives the iccg pressure solver's 'blocks' (block-Jacobi IC(0); default 1; ignored by
+# the other solvers), shown as "iccg (B blocks)".
 #
 #   bench/runFvpDamBreak.sh                         all spacings, iccg jacobiCG cholmod
 #   SPACINGS="0.002" SOLVERS=iccg THREADS="1 2" REPEAT=5 STEPS=200 bench/runFvpDamBreak.sh
 #   SPACINGS="0.001" SOLVERS=iccg VISCOUS="iccg jacobiCG" bench/runFvpDamBreak.sh
+#   SPACINGS="0.001" SOLVERS=iccg BLOCKS="1 2 4" THREADS="1 2" REPEAT=5 STEPS=100 bench/runFvpDamBreak.sh
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${OPENFVP_BIN:-$root/build/bin}"
 SPACINGS=${SPACINGS:-"0.004 0.002 0.001"}
 SOLVERS=${SOLVERS:-"iccg jacobiCG cholmod"}
 VISCOUS=${VISCOUS:-"jacobiCG"}
+BLOCKS=${BLOCKS:-"1"}
 THREADS=${THREADS:-"1"}
 REPEAT=${REPEAT:-5}
 STEPS=${STEPS:-200}
+. "$root/bench/fvpDamBreakCase.sh"
 work=$(mktemp -d /tmp/openfvp-bench-XXXXXX)
 trap 'rm -rf "$work"' EXIT
 
@@ -26,14 +31,12 @@ echo "| dl [mm] | particles | solver | viscous solver | threads | particle-steps
 echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 for dl in $SPACINGS; do
     for solver in $SOLVERS; do
+     for blocks in $([ "$solver" = iccg ] && echo "$BLOCKS" || echo 1); do
       for viscous in $VISCOUS; do
             c="$work/case"
-            rm -rf "$c"
-            cp -r "$root/bench/fvpDamBreak" "$c"
-            sed -i "s/@DL@/$dl/" "$c/system/particleGenDict.yaml"
-            sed -i "s/@SOLVER@/$solver/; s/@VISCOUS@/$viscous/g" "$c/system/fvpSolution.yaml"
-            sed -i "s/@END@/$(awk -v s="$STEPS" 'BEGIN{printf "%.10g", s*1e-4}')/" "$c/system/controlDict.yaml"
-            "$bin/particleGen" -c "$c" > "$c/log.particleGen"
+            if [ "$blocks" = 1 ]; then coeffs="" label=$solver; else
+                coeffs="{ blocks: $blocks }" label="$solver ($blocks blocks)"; fi
+            makeDamBreakCase "$c" "$dl" "$solver" "$coeffs" "$viscous" "$STEPS"
             # Repetitions outermost: the thread counts alternate, so that a change of the
             # machine's speed during the runs (15-35 % seen on this VM) hits them alike and
             # their ratio stays right.
@@ -46,7 +49,7 @@ for dl in $SPACINGS; do
         for th in $THREADS; do
             logs=()
             for r in $(seq "$REPEAT"); do logs+=("$c/log.$th.$r"); done
-            /usr/bin/python3 - "$dl" "$solver" "$viscous" "$th" "${logs[@]}" <<'PY'
+            /usr/bin/python3 - "$dl" "$label" "$viscous" "$th" "${logs[@]}" <<'PY'
 import re, statistics, sys
 dl, solver, viscous, th, logs = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5:]
 rates, splits, iters, viters, n = [], [], [], [], 0
@@ -72,5 +75,6 @@ print(f"| {1000 * float(dl):g} | {n} | {solver} | {viscous} | {th} | {statistics
 PY
         done
       done
+     done
     done
 done

@@ -22,17 +22,14 @@ SPACINGS=${SPACINGS:-"0.004 0.002 0.001 0.0005 0.00025 0.000125 0.000085"}
 STEPS=${STEPS:-10}
 REPEAT=${REPEAT:-5}
 THREADS=${THREADS:-1}
+. "$root/bench/fvpDamBreakCase.sh"
 work=$(mktemp -d /tmp/openfvp-scaling-XXXXXX)
 trap 'rm -rf "$work"' EXIT
 
 results="$work/results.txt"
 for dl in $SPACINGS; do
     c="$work/case-$dl"
-    cp -r "$root/bench/fvpDamBreak" "$c"
-    sed -i "s/@DL@/$dl/" "$c/system/particleGenDict.yaml"
-    sed -i "s/@SOLVER@/iccg/; s/@VISCOUS@/jacobiCG/g" "$c/system/fvpSolution.yaml"
-    sed -i "s/@END@/$(awk -v s="$STEPS" 'BEGIN{printf "%.10g", s*1e-4}')/" "$c/system/controlDict.yaml"
-    "$bin/particleGen" -c "$c" > "$c/log.particleGen"
+    makeDamBreakCase "$c" "$dl" iccg "" jacobiCG "$STEPS"
     for r in $(seq "$REPEAT"); do
         rm -rf "$c"/0.* "$c/postProcessing"
         OMP_NUM_THREADS=$THREADS /usr/bin/time -f "%M" -o "$c/rss.$r" \
