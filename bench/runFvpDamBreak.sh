@@ -7,12 +7,14 @@
 # as a Markdown table on stdout (docs/performance.md). VISCOUS selects the solvers of the
 # implicit viscous system (default: the solver's default, jacobiCG), each to 1e-10 (METHOD §4.3).
 # BLOCKS gives the iccg pressure solver's 'blocks' (block-Jacobi IC(0); default 1; ignored by
-# the other solvers), shown as "iccg (B blocks)".
+# the other solvers), shown as "iccg (B blocks)". ORDERING gives the numberings of the PPE
+# unknowns (pressureOrdering: bands, the default, or particles), shown after the solver.
 #
 #   bench/runFvpDamBreak.sh                         all spacings, iccg jacobiCG cholmod
 #   SPACINGS="0.002" SOLVERS=iccg THREADS="1 2" REPEAT=5 STEPS=200 bench/runFvpDamBreak.sh
 #   SPACINGS="0.001" SOLVERS=iccg VISCOUS="iccg jacobiCG" bench/runFvpDamBreak.sh
 #   SPACINGS="0.001" SOLVERS=iccg BLOCKS="1 2 4" THREADS="1 2" REPEAT=5 STEPS=100 bench/runFvpDamBreak.sh
+#   SPACINGS="0.002 0.001" SOLVERS=iccg BLOCKS="1 2" ORDERING="particles bands" REPEAT=1 STEPS=100 bench/runFvpDamBreak.sh
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${OPENFVP_BIN:-$root/build/bin}"
@@ -20,6 +22,7 @@ SPACINGS=${SPACINGS:-"0.004 0.002 0.001"}
 SOLVERS=${SOLVERS:-"iccg jacobiCG cholmod"}
 VISCOUS=${VISCOUS:-"jacobiCG"}
 BLOCKS=${BLOCKS:-"1"}
+ORDERING=${ORDERING:-"bands"}
 THREADS=${THREADS:-"1"}
 REPEAT=${REPEAT:-5}
 STEPS=${STEPS:-200}
@@ -33,10 +36,13 @@ for dl in $SPACINGS; do
     for solver in $SOLVERS; do
      for blocks in $([ "$solver" = iccg ] && echo "$BLOCKS" || echo 1); do
       for viscous in $VISCOUS; do
+       for ordering in $ORDERING; do
             c="$work/case"
             if [ "$blocks" = 1 ]; then coeffs="" label=$solver; else
                 coeffs="{ blocks: $blocks }" label="$solver ($blocks blocks)"; fi
+            [ "$ordering" = bands ] || label="$label, $ordering order"
             makeDamBreakCase "$c" "$dl" "$solver" "$coeffs" "$viscous" "$STEPS"
+            echo "pressureOrdering: $ordering" >> "$c/system/fvpSolution.yaml"
             # Repetitions outermost: the thread counts alternate, so that a change of the
             # machine's speed during the runs (15-35 % seen on this VM) hits them alike and
             # their ratio stays right.
@@ -74,6 +80,7 @@ print(f"| {1000 * float(dl):g} | {n} | {solver} | {viscous} | {th} | {statistics
       + f" | {statistics.mean(iters):.1f} | {statistics.mean(viters):.1f} |")
 PY
         done
+       done
       done
      done
     done

@@ -235,6 +235,12 @@ ParameterSchema FvpSettings::solutionSchema() {
         "Verlet skin of the neighbour candidates: lists are rebuilt by a cell search only "
         "when a particle moved skin/2 (results do not depend on it; 0: every time)");
     s.dict("neighbours", neighbours).doc("neighbour search (speed only)");
+    s.word("pressureOrdering")
+        .options({"bands", "particles"})
+        .defaultValue("bands")
+        .doc("numbering of the PPE unknowns: bands of r_e across the unknowns' longest extent "
+             "(a cut of iccg's blocks is one short line; cache friendly), or the particles' "
+             "order (fluid first, then walls). Results agree to the solver tolerance");
     return s;
 }
 
@@ -317,6 +323,7 @@ FvpSettings FvpSettings::fromValues(ParameterValues properties, ParameterValues 
     s.pressureSolver = solution.model("pressure");
     s.viscousSolver = solution.model("viscous");
     s.neighbourSkin = solution.dict("neighbours").real("skin");
+    s.pressureOrderingBands = solution.word("pressureOrdering") == "bands";
     s.properties = std::move(properties);
     s.schemes = std::move(schemes);
     s.solution = std::move(solution);

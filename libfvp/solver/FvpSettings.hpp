@@ -45,6 +45,7 @@
 //     pressure: { type: iccg, iccg: { tolerance: 1e-9, maxIterations: 2000 } }
 //     viscous:  { type: iccg, iccg: { tolerance: 1e-10 } }   # METHOD's; default jacobiCG, 1e-9
 //     neighbours: { skin: 0.5 }     # dl; Verlet candidates (speed only, results unchanged)
+//     pressureOrdering: bands       # bands | particles: numbering of the PPE unknowns (speed)
 #pragma once
 
 #include "libcore/config/Parameters.hpp"
@@ -126,7 +127,8 @@ struct FvpSettings {
     // system/fvpSolution.yaml
     ModelChoice pressureSolver;
     ModelChoice viscousSolver;
-    double neighbourSkin = 0.5; ///< / dl, VerletNeighbourList
+    double neighbourSkin = 0.5;        ///< / dl, VerletNeighbourList
+    bool pressureOrderingBands = true; ///< PPE unknowns numbered by bands (SpatialOrder)
 
     // Sources, for located errors and the start-up print.
     ParameterValues properties, schemes, solution;

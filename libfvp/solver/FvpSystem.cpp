@@ -330,6 +330,8 @@ void FvpSystem::buildNeighbours(std::span<const Vector> x) {
     verlet_.update(x, kernel_->cutoff(), box_, active_);
     w_.resize(at(neighbours().totalPairs()));
     ops::pairWeights(*kernel_, neighbours(), w_);
+    if (settings_.pressureOrderingBands)
+        spatialOrder_.compute(x, kernel_->cutoff());
 }
 
 void FvpSystem::detectSurface() {
@@ -569,7 +571,10 @@ void FvpSystem::solvePressure(double dt, double t, long stepIndex, long correcto
                               ? 1
                               : 0;
         }
-        pressureMap_.build(unknown_);
+        if (settings_.pressureOrderingBands)
+            pressureMap_.build(unknown_, spatialOrder_.order());
+        else
+            pressureMap_.build(unknown_);
         diag_.assign(n, settings_.compressibility / (dt * dt));
         assembleSymmetric(neighbours(), pressureMap_, a_, diag_, A_);
         const int m = pressureMap_.size();

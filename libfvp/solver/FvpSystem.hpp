@@ -206,6 +206,8 @@ private:
     const NeighbourList& neighbours() const { return verlet_.list(); }
     VerletNeighbourList verlet_;
     UnknownMap pressureMap_, velocityMap_;
+    /// Numbering of the PPE unknowns (pressureOrdering), for the neighbour list's positions.
+    SpatialOrder spatialOrder_;
     SparseMatrix A_, M_;
     DenseVector b_, x_, rhs_, sol_;
     std::vector<BoundaryForce> forces_;

@@ -3,6 +3,9 @@
 #include "libcore/error/Error.hpp"
 #include "libcore/util/OpenMP.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace fvp {
 
 namespace {
@@ -19,6 +22,49 @@ void UnknownMap::build(std::span<const std::uint8_t> unknown) {
             index_[i] = static_cast<int>(particle_.size());
             particle_.push_back(static_cast<Label>(i));
         }
+}
+
+void UnknownMap::build(std::span<const std::uint8_t> unknown, std::span<const Label> order) {
+    FVP_ASSERT(order.size() == unknown.size());
+    index_.assign(unknown.size(), -1);
+    particle_.clear();
+    for (const Label i : order)
+        if (unknown[at(i)]) {
+            index_[at(i)] = static_cast<int>(particle_.size());
+            particle_.push_back(i);
+        }
+}
+
+std::span<const Label> SpatialOrder::compute(std::span<const Vector> positions, double bandWidth) {
+    const std::size_t n = positions.size();
+    order_.resize(n);
+    if (n == 0)
+        return order_;
+    Vector lo = positions[0], hi = positions[0];
+    for (const Vector& x : positions) {
+        lo = lo.cwiseMin(x);
+        hi = hi.cwiseMax(x);
+    }
+    const Vector extent = hi - lo;
+    int longest = 0;
+    for (int k = 1; k < dim; ++k)
+        if (extent[k] > extent[longest])
+            longest = k;
+    // CellList numbers cells with the last axis slowest: the longest axis goes there.
+    swapped_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        swapped_[i] = positions[i];
+        std::swap(swapped_[i][longest], swapped_[i][dim - 1]);
+    }
+    double volume = 1.0;
+    for (int k = 0; k < dim; ++k)
+        volume *= extent[k] + bandWidth;
+    const double h =
+        std::max(bandWidth, std::pow(volume / (2.0 * static_cast<double>(n) + 1000.0), 1.0 / dim));
+    cells_.build(swapped_, h);
+    const auto sorted = cells_.sortedIndices();
+    std::copy(sorted.begin(), sorted.end(), order_.begin());
+    return order_;
 }
 
 void assembleSymmetric(const NeighbourList& nl, const UnknownMap& map, std::span<const double> k,
@@ -51,9 +97,9 @@ void assembleSymmetric(const NeighbourList& nl, const UnknownMap& map, std::span
     FVP_OMP_PARALLEL_FOR
     for (int r = 0; r < m; ++r) {
         const Label i = map.particle(r);
-        int pos = outer[r];
+        const int first = outer[r];
+        int pos = first;
         double diagonal = diag[at(i)];
-        int diagPos = -1;
         for (Label q = offsets[at(i)]; q < offsets[at(i) + 1]; ++q) {
             const double kij = k[at(q)];
             if (kij == 0.0)
@@ -62,18 +108,24 @@ void assembleSymmetric(const NeighbourList& nl, const UnknownMap& map, std::span
             const int col = map.index(indices[at(q)]);
             if (col < 0)
                 continue;
-            if (diagPos < 0 && col > r) {
-                diagPos = pos;
-                inner[pos++] = r;
-            }
             inner[pos] = col;
             value[pos++] = -kij;
         }
-        if (diagPos < 0) {
-            diagPos = pos;
-            inner[pos++] = r;
+        inner[pos] = r;
+        value[pos++] = diagonal;
+        // Insertion sort by row index: a row has a few dozen entries, already ascending in the
+        // particle order (only the diagonal moves), nearly so in bands.
+        for (int a = first + 1; a < pos; ++a) {
+            const int c = inner[a];
+            const double v = value[a];
+            int b = a;
+            for (; b > first && inner[b - 1] > c; --b) {
+                inner[b] = inner[b - 1];
+                value[b] = value[b - 1];
+            }
+            inner[b] = c;
+            value[b] = v;
         }
-        value[diagPos] = diagonal;
     }
 }
 

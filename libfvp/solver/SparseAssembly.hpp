@@ -10,10 +10,12 @@
 // symmetric (k_ij = k_ji) and, with k_ij > 0, an M-matrix [lit: PolyMPS, OpenMPS].
 //
 // The matrix is written straight into Eigen's compressed column storage (full storage, both
-// triangles): count pass, prefix sum, fill pass, each row in the neighbour list's ascending j
-// order, so the result is bitwise the same for any thread count.
+// triangles): count pass, prefix sum, fill pass, each row sorted by column (the diagonal summed
+// in the neighbour list's ascending j order), so the result is bitwise the same for any thread
+// count.
 #pragma once
 
+#include "libcore/neighbour/CellList.hpp"
 #include "libcore/neighbour/NeighbourList.hpp"
 #include "libfvp/linear/LinearSolver.hpp"
 
@@ -25,8 +27,10 @@ namespace fvp {
 /// A compact numbering of the unknowns among the particles.
 class UnknownMap {
 public:
-    /// unknown[i] = 1 for the particles that are unknowns.
+    /// unknown[i] = 1 for the particles that are unknowns, numbered in particle order.
     void build(std::span<const std::uint8_t> unknown);
+    /// The same, numbered in the order of `order` (every particle once; SpatialOrder).
+    void build(std::span<const std::uint8_t> unknown, std::span<const Label> order);
     /// Compact index of particle i, or -1.
     int index(Label i) const { return index_[static_cast<std::size_t>(i)]; }
     /// Particle of compact index k.
@@ -39,8 +43,29 @@ private:
     std::vector<Label> particle_;
 };
 
+/// The particles in bands across their longest extent: sorted by the cell of side h along the
+/// longest axis of their bounding box (slowest), then along the other axes, then by index.
+/// Numbering the PPE unknowns so keeps each matrix row's neighbours near it (cache), and makes
+/// the cut between two of iccg's contiguous blocks (`blocks`) one short line across the fluid
+/// instead of the whole wall, which the particle order (fluid first, walls after) gives.
+/// h is at least the given band width and large enough for at most 2 N + 1000 cells. A pure
+/// function of the positions: the same for any thread count and after a restart.
+class SpatialOrder {
+public:
+    /// The order of all particles (a permutation); `positions` must be finite.
+    std::span<const Label> compute(std::span<const Vector> positions, double bandWidth);
+    /// The order of the last compute().
+    std::span<const Label> order() const { return order_; }
+
+private:
+    CellList cells_;
+    std::vector<Vector> swapped_;
+    std::vector<Label> order_;
+};
+
 /// A = diag + sum k_ij (see above) for the unknowns of `map`; `k` is aligned with
-/// neighbours.indices(), `diag` has one entry per particle.
+/// neighbours.indices(), `diag` has one entry per particle. Each column comes out in ascending
+/// row order for any numbering of the map.
 void assembleSymmetric(const NeighbourList& neighbours, const UnknownMap& map,
                        std::span<const double> k, std::span<const double> diag, SparseMatrix& A);
 

@@ -30,6 +30,7 @@
 
 #include "ThreadCount.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -159,6 +160,82 @@ TEST(FvpSparseAssembly, MatrixIsSymmetricWithDirichletColumnsEliminated) {
         }
         EXPECT_TRUE(hasDiagonal) << "column " << c;
     }
+}
+
+TEST(FvpSparseAssembly, AnyNumberingGivesThePermutedMatrixWithSortedColumns) {
+    const HandMadeList h;
+    std::vector<double> k;
+    for (Label i = 0; i < 6; ++i)
+        for (const Label j : h.list.neighbours(i))
+            k.push_back(HandMadeList::k(i, j));
+    const std::vector<double> diag{0.5, 0.25, 0.125, 8.0, 1.5, 0.75};
+    const std::vector<std::uint8_t> unknown{1, 1, 1, 0, 1, 1};
+    UnknownMap natural, permuted;
+    natural.build(unknown);
+    const std::vector<Label> order{5, 3, 1, 4, 0, 2}; // particle 3 is skipped: not an unknown
+    permuted.build(unknown, order);
+    ASSERT_EQ(permuted.size(), 5);
+    EXPECT_EQ(permuted.particle(0), 5);
+    EXPECT_EQ(permuted.particle(1), 1);
+    EXPECT_EQ(permuted.index(3), -1);
+    EXPECT_EQ(permuted.index(2), 4);
+    SparseMatrix A, B;
+    assembleSymmetric(h.list, natural, k, diag, A);
+    assembleSymmetric(h.list, permuted, k, diag, B);
+    ASSERT_EQ(B.nonZeros(), A.nonZeros());
+    const Eigen::MatrixXd a(A), b(B);
+    // B = P A P^T entry by entry, bitwise: the same sums in the same neighbour order.
+    for (int r = 0; r < 5; ++r)
+        for (int c = 0; c < 5; ++c)
+            EXPECT_EQ(b(r, c),
+                      a(natural.index(permuted.particle(r)), natural.index(permuted.particle(c))))
+                << r << ", " << c;
+    for (int c = 0; c < B.outerSize(); ++c)
+        for (int p = B.outerIndexPtr()[c] + 1; p < B.outerIndexPtr()[c + 1]; ++p)
+            EXPECT_LT(B.innerIndexPtr()[p - 1], B.innerIndexPtr()[p]) << "column " << c;
+}
+
+TEST(FvpSparseAssembly, SpatialOrderCutsBandsAcrossTheLongestExtent) {
+    // A 4 x 12 lattice (spacing 1) stored column by column, x slowest: the y extent is the
+    // longest, so the bands of width 1 are rows of constant y, the rows in ascending y.
+    std::vector<Vector> x;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 12; ++j)
+            x.emplace_back(i + 0.01 * j, j + 0.02 * i);
+    SpatialOrder order;
+    const auto o = order.compute(x, 1.0);
+    ASSERT_EQ(o.size(), x.size());
+    std::vector<int> seen(x.size(), 0);
+    for (const Label i : o)
+        ++seen[at(i)];
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), 48); // a permutation
+    for (std::size_t q = 1; q < o.size(); ++q) {
+        const Vector& a = x[at(o[q - 1])];
+        const Vector& b = x[at(o[q])];
+        EXPECT_LE(std::floor(a.y()), std::floor(b.y())) << q; // band by band along y
+        if (std::floor(a.y()) == std::floor(b.y())) {
+            EXPECT_LT(a.x(), b.x()) << q; // across the band in x
+        }
+    }
+    // The same lattice transposed (x the longest extent): bands of constant x.
+    for (Vector& p : x)
+        p = Vector(p.y(), p.x());
+    const auto t = order.compute(x, 1.0);
+    for (std::size_t q = 1; q < t.size(); ++q)
+        EXPECT_LE(std::floor(x[at(t[q - 1])].x()), std::floor(x[at(t[q])].x())) << q;
+    // The first half of the order is the lower half of the long axis: one straight cut.
+    for (std::size_t q = 0; q < 24; ++q)
+        EXPECT_LT(x[at(t[q])].x(), 6.0) << q;
+}
+
+TEST(FvpSparseAssembly, SpatialOrderStaysCoarseForWidelySpreadPoints) {
+    // Two points 1e6 band widths apart: at most 2 N + 1000 cells, not 1e6 (no allocation storm,
+    // no CellList refusal).
+    const std::vector<Vector> x{Vector(0, 0), Vector(1e6, 0), Vector(5e5, 1e6)};
+    SpatialOrder order;
+    const auto o = order.compute(x, 1.0);
+    ASSERT_EQ(o.size(), 3u);
+    EXPECT_EQ(o[0] + o[1] + o[2], 3);
 }
 
 TEST(FvpSparseAssembly, NoUnknownsGiveAnEmptyMatrix) {
