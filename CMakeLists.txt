@@ -7,6 +7,7 @@ project(OpenFVP VERSION 0.1.0 LANGUAGES CXX
 # ---------------------------------------------------------------------------
 option(OPENFVP_WITH_VTK "Build the VTU writer (vtkWrite function object, fvpToVTK)" ON)
 option(OPENFVP_WITH_SUITESPARSE "Build the CHOLMOD linear solver" ON)
+option(OPENFVP_WITH_HYPRE "Build the boomerAMG linear solver when hypre and MPI are found" ON)
 option(OPENFVP_WITH_OPENMP "Parallelise particle loops with OpenMP" ON)
 option(OPENFVP_BUILD_TESTS "Build the test suite" ON)
 option(OPENFVP_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
@@ -59,6 +60,20 @@ if(OPENFVP_WITH_SUITESPARSE)
     if(NOT CHOLMOD_FOUND)
         message(FATAL_ERROR "CHOLMOD not found: install libsuitesparse-dev "
                             "(etc/install-dependencies) or configure with -DOPENFVP_WITH_SUITESPARSE=OFF")
+    endif()
+endif()
+
+# hypre (BoomerAMG) is optional and auto-detected: without it (or with OPENFVP_WITH_HYPRE=OFF)
+# the solver boomerAMG is not built nor registered, and everything else is unchanged.
+set(OPENFVP_HAVE_HYPRE OFF)
+if(OPENFVP_WITH_HYPRE)
+    find_package(HYPRE 2.20)
+    if(HYPRE_FOUND)
+        set(OPENFVP_HAVE_HYPRE ON)
+        message(STATUS "OpenFVP: linear solver boomerAMG (hypre ${HYPRE_VERSION})")
+    else()
+        message(STATUS "OpenFVP: hypre or MPI not found, linear solver boomerAMG not built "
+                       "(install libhypre-dev, etc/install-dependencies)")
     endif()
 endif()
 

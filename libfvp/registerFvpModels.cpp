@@ -19,6 +19,9 @@
 #ifdef OPENFVP_HAVE_CHOLMOD
 #include "libfvp/linear/Cholmod.hpp"
 #endif
+#ifdef OPENFVP_HAVE_HYPRE
+#include "libfvp/linear/BoomerAmg.hpp"
+#endif
 #include "libfvp/preprocessing/FluidBlock.hpp"
 #include "libfvp/preprocessing/Plate.hpp"
 #include "libfvp/preprocessing/Tank.hpp"
@@ -40,12 +43,15 @@ void registerFvpModels() {
     kernelFactory.add<kernels::Mps>("mps");
 
     // Linear solvers (family fvpLinearSolver, METHOD §4.1, §4.3). cholmod only in a build with
-    // OPENFVP_WITH_SUITESPARSE=ON.
+    // OPENFVP_WITH_SUITESPARSE=ON, boomerAMG only in one with hypre (OPENFVP_WITH_HYPRE).
     auto& linearSolverFactory = LinearSolverFactory::instance();
     linearSolverFactory.add<linearSolvers::Iccg>("iccg");
     linearSolverFactory.add<linearSolvers::JacobiCg>("jacobiCG");
 #ifdef OPENFVP_HAVE_CHOLMOD
     linearSolverFactory.add<linearSolvers::Cholmod>("cholmod");
+#endif
+#ifdef OPENFVP_HAVE_HYPRE
+    linearSolverFactory.add<linearSolvers::BoomerAmg>("boomerAMG");
 #endif
 
     // The fluid solver module (family solver, METHOD §6).

@@ -29,6 +29,8 @@
 //     jacobiCG  diagonally (Jacobi) preconditioned conjugate gradient (JacobiCg.hpp)
 //     cholmod   direct sparse Cholesky, SuiteSparse CHOLMOD (Cholmod.hpp; built only with
 //               OPENFVP_WITH_SUITESPARSE=ON)
+//     boomerAMG algebraic-multigrid (hypre BoomerAMG) preconditioned conjugate gradient
+//               (BoomerAmg.hpp; built only when hypre and MPI are found, OPENFVP_WITH_HYPRE)
 //
 // Shared rules of every solver (the helpers in namespace fvp::linear below implement them):
 //   - an empty system (size 0) returns converged with 0 iterations;
