@@ -20,8 +20,9 @@ foreach(sub install testSolver badInput verification regression reliability tuto
     endif()
 endforeach()
 
-# docs/reference.md is generated from the parameter declarations and must not drift from them.
-if(OPENFVP_WITH_VTK AND OPENFVP_WITH_SUITESPARSE)
+# docs/reference.md is generated from the parameter declarations and must not drift from them
+# (it lists every optional model: checked in a build that has them all).
+if(OPENFVP_WITH_VTK AND OPENFVP_WITH_SUITESPARSE AND OPENFVP_HAVE_HYPRE)
 add_test(NAME docs.referenceIsUpToDate
     COMMAND ${CMAKE_COMMAND} -DFVPINFO=$<TARGET_FILE:fvpInfo> -DREFERENCE=${PROJECT_SOURCE_DIR}/docs/reference.md
             -P ${CMAKE_CURRENT_SOURCE_DIR}/checkReference.cmake)
