@@ -9,12 +9,15 @@
 # BLOCKS gives the iccg pressure solver's 'blocks' (block-Jacobi IC(0); default 1; ignored by
 # the other solvers), shown as "iccg (B blocks)". ORDERING gives the numberings of the PPE
 # unknowns (pressureOrdering: bands, the default, or particles), shown after the solver.
+# REUSE gives iccg's 'reuseFactor' (true, the default: one factorisation per step; false: one
+# per corrector), shown as "refactor per corrector".
 #
 #   bench/runFvpDamBreak.sh                         all spacings, iccg jacobiCG cholmod
 #   SPACINGS="0.002" SOLVERS=iccg THREADS="1 2" REPEAT=5 STEPS=200 bench/runFvpDamBreak.sh
 #   SPACINGS="0.001" SOLVERS=iccg VISCOUS="iccg jacobiCG" bench/runFvpDamBreak.sh
 #   SPACINGS="0.001" SOLVERS=iccg BLOCKS="1 2 4" THREADS="1 2" REPEAT=5 STEPS=100 bench/runFvpDamBreak.sh
 #   SPACINGS="0.002 0.001" SOLVERS=iccg BLOCKS="1 2" ORDERING="particles bands" REPEAT=1 STEPS=100 bench/runFvpDamBreak.sh
+#   SPACINGS="0.002 0.001" SOLVERS=iccg REUSE="true false" THREADS="1 2" REPEAT=5 STEPS=100 bench/runFvpDamBreak.sh
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${OPENFVP_BIN:-$root/build/bin}"
@@ -23,6 +26,7 @@ SOLVERS=${SOLVERS:-"iccg jacobiCG cholmod"}
 VISCOUS=${VISCOUS:-"jacobiCG"}
 BLOCKS=${BLOCKS:-"1"}
 ORDERING=${ORDERING:-"bands"}
+REUSE=${REUSE:-"true"}
 THREADS=${THREADS:-"1"}
 REPEAT=${REPEAT:-5}
 STEPS=${STEPS:-200}
@@ -35,11 +39,15 @@ echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 for dl in $SPACINGS; do
     for solver in $SOLVERS; do
      for blocks in $([ "$solver" = iccg ] && echo "$BLOCKS" || echo 1); do
+     for reuse in $([ "$solver" = iccg ] && echo "$REUSE" || echo true); do
       for viscous in $VISCOUS; do
        for ordering in $ORDERING; do
             c="$work/case"
-            if [ "$blocks" = 1 ]; then coeffs="" label=$solver; else
-                coeffs="{ blocks: $blocks }" label="$solver ($blocks blocks)"; fi
+            entries=() label=$solver
+            if [ "$blocks" != 1 ]; then entries+=("blocks: $blocks"); label="$label ($blocks blocks)"; fi
+            if [ "$reuse" != true ]; then entries+=("reuseFactor: $reuse"); label="$label, refactor per corrector"; fi
+            coeffs=""
+            [ ${#entries[@]} -eq 0 ] || coeffs="{ $(IFS=,; echo "${entries[*]}" | sed 's/,/, /g') }"
             [ "$ordering" = bands ] || label="$label, $ordering order"
             makeDamBreakCase "$c" "$dl" "$solver" "$coeffs" "$viscous" "$STEPS"
             echo "pressureOrdering: $ordering" >> "$c/system/fvpSolution.yaml"
@@ -82,6 +90,7 @@ PY
         done
        done
       done
+     done
      done
     done
 done

@@ -198,6 +198,7 @@ struct BoomerAmg::Impl {
     std::vector<HYPRE_Int> ncols, offd;
     std::vector<HYPRE_BigInt> index, cols;
     DenseVector r;
+    DenseVector diagonal; ///< of the last matrix (checked > 0)
     int levels = 0;
     double complexity = 0.0;
 
@@ -372,16 +373,7 @@ void BoomerAmg::setMatrix(const SparseMatrix& A) {
     const auto* outer = A.outerIndexPtr();
     const auto* inner = A.innerIndexPtr();
     // The smoothers divide by the diagonal: a_ii <= 0 is not SPD, and would be a NaN later.
-    for (Eigen::Index j = 0; j < n; ++j) {
-        double ajj = 0.0;
-        for (auto p = outer[j]; p < outer[j + 1]; ++p)
-            if (inner[p] == j)
-                ajj = v[p];
-        if (!(ajj > 0.0))
-            linear::throwNotPositiveDefinite(
-                name(), static_cast<long>(j),
-                fmt::format("diagonal entry A_ii = {} (an SPD matrix has A_ii > 0)", ajj));
-    }
+    linear::positiveDiagonal(A, name(), m.diagonal);
     if (n == 0) {
         A_ = &A;
         return;
@@ -501,17 +493,10 @@ void BoomerAmg::setMatrix(const SparseMatrix& A) {
 LinearSolveReport BoomerAmg::solve(const DenseVector& b, DenseVector& x) {
     linear::prepareSolve(A_, b, x, name());
     LinearSolveReport report;
+    double bNorm = 0.0;
+    if (linear::trivialSolve(b, x, report, bNorm))
+        return report;
     const Eigen::Index n = b.size();
-    if (n == 0) {
-        report.converged = true;
-        return report;
-    }
-    const double bNorm = linear::norm(b);
-    if (bNorm == 0.0) {
-        x.setZero();
-        report.converged = true;
-        return report;
-    }
     Impl& m = *impl_;
     const auto hn = static_cast<HYPRE_Int>(n);
     double residual = linear::residual(*A_, b, x, m.r) / bNorm;

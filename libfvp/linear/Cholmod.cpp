@@ -112,17 +112,10 @@ void Cholmod::setMatrix(const SparseMatrix& A) {
 LinearSolveReport Cholmod::solve(const DenseVector& b, DenseVector& x) {
     linear::prepareSolve(A_, b, x, name());
     LinearSolveReport report;
+    double bNorm = 0.0;
+    if (linear::trivialSolve(b, x, report, bNorm))
+        return report;
     const Eigen::Index n = b.size();
-    if (n == 0) {
-        report.converged = true;
-        return report;
-    }
-    const double bNorm = linear::norm(b);
-    if (bNorm == 0.0) {
-        x.setZero();
-        report.converged = true;
-        return report;
-    }
     cholmod_common& c = impl_->llt.cholmod();
     cholmod_dense B;
     std::memset(&B, 0, sizeof(B));

@@ -19,6 +19,11 @@ ParameterSchema Iccg::schema() {
         .max(static_cast<double>(maxBlocks))
         .doc("diagonal blocks of the factorisation (block-Jacobi IC(0)), factorised and applied "
              "in parallel; results depend on this number, never on the thread count");
+    s.boolean("reuseFactor")
+        .defaultValue(true)
+        .doc("keep the factor of a step's first PISO corrector for its other correctors when "
+             "the unknowns are the same (fewer factorisations, a few more iterations); false "
+             "refactorises at every corrector");
     return s;
 }
 
@@ -29,7 +34,19 @@ std::string Iccg::description() {
 
 Iccg::Iccg(const ModelChoice& choice)
     : LinearSolver(choice), controls_(linear::SolverControls::read(choice, true)),
-      blocks_(choice.coeffs ? choice.coeffs->integer("blocks") : 1) {}
+      blocks_(choice.coeffs ? choice.coeffs->integer("blocks") : 1),
+      reuseFactor_(choice.coeffs ? choice.coeffs->boolean("reuseFactor") : true) {}
+
+void Iccg::updateMatrix(const SparseMatrix& A) {
+    if (!reuseFactor_ || A_ == nullptr || A.rows() != static_cast<Eigen::Index>(invDiag_.size())) {
+        setMatrix(A);
+        return;
+    }
+    A_ = nullptr;
+    linear::checkMatrix(A, name());
+    linear::requireFinite(A, name());
+    A_ = &A;
+}
 
 void Iccg::setMatrix(const SparseMatrix& A) {
     A_ = nullptr;
@@ -105,6 +122,7 @@ void Iccg::setMatrix(const SparseMatrix& A) {
     lastShift_ = alpha;
     if (alpha > 0.0)
         ++shiftCount_;
+    ++factorisations_;
     A_ = &A;
 }
 

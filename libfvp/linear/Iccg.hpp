@@ -29,18 +29,26 @@
 //   fixed order by one thread: x is bitwise the same for any OpenMP thread count. The true
 //   relative residual ||b - A x||_2 / ||b||_2 is reported.
 //
+//   reuseFactor = true: updateMatrix(A) (the next PISO corrector, same unknowns) keeps the
+//   factor of the last setMatrix and CG runs on the new A with it. The matrices of a step's
+//   correctors differ only by the particles' displacement within the step, so the old factor
+//   stays a good preconditioner: a few more iterations, two factorisations fewer per step.
+//   The factor is rebuilt at every step's first corrector (setMatrix), so a restarted run
+//   makes the same choices as an unbroken one.
+//
 //   Cost: the factorisation is O(sum_i sum_{k in row i} (len_i + len_k)); one iteration is one
 //   product with A, two triangular solves and three inner products, O(nnz(A)).
 //
 // Usage (system/fvpSolution.yaml)
 //     pressure:
 //       type: iccg
-//       iccg: { tolerance: 1e-9, maxIterations: 2000, blocks: 1 }
+//       iccg: { tolerance: 1e-9, maxIterations: 2000, blocks: 1, reuseFactor: true }
 //
 // Parameters
 //     tolerance      -  default 1e-9, in (0, 1)  relative residual ||b - A x||_2 / ||b||_2
 //     maxIterations  -  default 2000, >= 1       CG iterations before non-convergence is reported
 //     blocks         -  default 1, 1..64         diagonal blocks of the factor (parallel)
+//     reuseFactor    -  default true             keep the factor over a step's correctors
 //
 // References
 //   J. A. Meijerink, H. A. van der Vorst, Math. Comp. 31 (1977) 148-162 (IC(0), M-matrices).
@@ -79,6 +87,9 @@ public:
     explicit Iccg(const ModelChoice& choice);
 
     void setMatrix(const SparseMatrix& A) override;
+    /// With reuseFactor: take A and keep the factor of the last setMatrix (A of its size, else
+    /// setMatrix(A)); without: setMatrix(A).
+    void updateMatrix(const SparseMatrix& A) override;
     LinearSolveReport solve(const DenseVector& b, DenseVector& x) override;
     double tolerance() const override { return controls_.tolerance; }
     long maxIterations() const { return controls_.maxIterations; }
@@ -87,7 +98,9 @@ public:
     double lastShift() const { return lastShift_; }
     /// Number of factorisations since construction that needed a shift.
     long shiftCount() const { return shiftCount_; }
-    /// The factor of the last setMatrix (valid until the next one).
+    /// Number of factorisations since construction.
+    long factorisations() const { return factorisations_; }
+    /// The factor of the last setMatrix (valid until the next one; updateMatrix keeps it).
     Factor factor() const;
 
 private:
@@ -123,6 +136,8 @@ private:
     long failedRow_ = -1;
     double lastShift_ = 0.0;
     long shiftCount_ = 0;
+    long factorisations_ = 0;
+    bool reuseFactor_ = true; ///< the 'reuseFactor' parameter
     linear::CgWorkspace work_;
 };
 

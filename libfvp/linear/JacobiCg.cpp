@@ -1,7 +1,5 @@
 #include "libfvp/linear/JacobiCg.hpp"
 
-#include <fmt/format.h>
-
 namespace fvp::linearSolvers {
 
 ParameterSchema JacobiCg::schema() {
@@ -20,23 +18,8 @@ void JacobiCg::setMatrix(const SparseMatrix& A) {
     A_ = nullptr;
     linear::checkMatrix(A, name());
     linear::requireFinite(A, name());
-    const Eigen::Index n = A.rows();
-    if (invDiag_.size() != n)
-        invDiag_.resize(n);
-    const double* v = A.valuePtr();
-    const auto* outer = A.outerIndexPtr();
-    const auto* inner = A.innerIndexPtr();
-    for (Eigen::Index j = 0; j < n; ++j) {
-        double ajj = 0.0;
-        for (auto p = outer[j]; p < outer[j + 1]; ++p)
-            if (inner[p] == j)
-                ajj = v[p];
-        if (!(ajj > 0.0))
-            linear::throwNotPositiveDefinite(
-                name(), static_cast<long>(j),
-                fmt::format("diagonal entry A_ii = {} (an SPD matrix has A_ii > 0)", ajj));
-        invDiag_[j] = 1.0 / ajj;
-    }
+    linear::positiveDiagonal(A, name(), invDiag_);
+    invDiag_ = invDiag_.cwiseInverse();
     A_ = &A;
 }
 

@@ -78,6 +78,42 @@ void throwNotPositiveDefinite(const std::string& solver, long row, const std::st
                          "ppe.compressibility); else the assembly is wrong");
 }
 
+void positiveDiagonal(const SparseMatrix& A, const std::string& solver, DenseVector& diagonal) {
+    const Eigen::Index n = A.rows();
+    if (diagonal.size() != n)
+        diagonal.resize(n);
+    const double* v = A.valuePtr();
+    const auto* outer = A.outerIndexPtr();
+    const auto* inner = A.innerIndexPtr();
+    for (Eigen::Index j = 0; j < n; ++j) {
+        double ajj = 0.0;
+        for (auto p = outer[j]; p < outer[j + 1]; ++p)
+            if (inner[p] == j)
+                ajj = v[p];
+        if (!(ajj > 0.0))
+            throwNotPositiveDefinite(
+                solver, static_cast<long>(j),
+                fmt::format("diagonal entry A_ii = {} (an SPD matrix has A_ii > 0)", ajj));
+        diagonal[j] = ajj;
+    }
+}
+
+bool trivialSolve(const DenseVector& b, DenseVector& x, LinearSolveReport& report, double& bNorm) {
+    report = LinearSolveReport{};
+    bNorm = 0.0;
+    if (b.size() == 0) {
+        report.converged = true;
+        return true;
+    }
+    bNorm = norm(b);
+    if (bNorm == 0.0) {
+        x.setZero();
+        report.converged = true;
+        return true;
+    }
+    return false;
+}
+
 void prepareSolve(const SparseMatrix* A, const DenseVector& b, DenseVector& x,
                   const std::string& solver) {
     FVP_CHECK(A != nullptr,

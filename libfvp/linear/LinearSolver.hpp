@@ -85,6 +85,13 @@ public:
     /// Take the SPD matrix A (full storage) for the following solves; A must stay alive and
     /// unchanged until the next setMatrix.
     virtual void setMatrix(const SparseMatrix& A) = 0;
+    /// Take A for the following solves where A has the size and the unknowns (in the same
+    /// order) of the matrix of the last setMatrix and differs from it a little: the next PISO
+    /// corrector of the same step. A solver may keep the preconditioner it built from that
+    /// matrix and use A only in its products (the iterations then converge on A, the
+    /// preconditioner being any SPD approximation); a direct solver must refactorise. A must stay
+    /// alive and unchanged until the next call. Default: setMatrix(A).
+    virtual void updateMatrix(const SparseMatrix& A) { setMatrix(A); }
     /// Solve A x = b from the initial guess x (resized to b's size with zeros if empty).
     virtual LinearSolveReport solve(const DenseVector& b, DenseVector& x) = 0;
     /// Relative residual the solver aims for.
@@ -119,6 +126,13 @@ void requireFinite(const SparseMatrix& A, const std::string& solver);
 /// NumericalError for the matrix of `solver` not being positive definite, found at `row`.
 [[noreturn]] void throwNotPositiveDefinite(const std::string& solver, long row,
                                            const std::string& detail);
+/// The diagonal of A (A_jj, column order), each checked to be > 0: NumericalError naming the
+/// first row with A_jj <= 0 (or NaN), which no SPD matrix has. `diagonal` is resized only if its
+/// size differs.
+void positiveDiagonal(const SparseMatrix& A, const std::string& solver, DenseVector& diagonal);
+/// The shared early answers of a solve: true, with `report` converged after 0 iterations, for
+/// the empty system and for b = 0 (then x = 0); false otherwise, when `bNorm` = ||b||_2 > 0.
+bool trivialSolve(const DenseVector& b, DenseVector& x, LinearSolveReport& report, double& bNorm);
 /// Check the sizes of a solve: InternalError if no matrix was set, b has the wrong size, or x
 /// is neither empty nor of b's size; an empty x becomes zeros of b's size.
 void prepareSolve(const SparseMatrix* A, const DenseVector& b, DenseVector& x,

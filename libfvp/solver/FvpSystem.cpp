@@ -255,7 +255,7 @@ void FvpSystem::readState(const StateReader& state, double initialDeltaT) {
                             state.getString("fvp.timeStep.limitedBy"));
     } else {
         // First start: the CFL of the initial velocities.
-        buildNeighbours(f_->position);
+        buildNeighbours(f_->position, true);
         controller_.start(initialDeltaT, courantRate());
     }
 }
@@ -321,7 +321,7 @@ void FvpSystem::moveBoundaries(double t, double dt) {
     }
 }
 
-void FvpSystem::buildNeighbours(std::span<const Vector> x) {
+void FvpSystem::buildNeighbours(std::span<const Vector> x, bool newOrder) {
     auto scope = timedScope(timers_, "neighbours");
     const std::size_t n = x.size();
     active_.resize(n);
@@ -330,7 +330,7 @@ void FvpSystem::buildNeighbours(std::span<const Vector> x) {
     verlet_.update(x, kernel_->cutoff(), box_, active_);
     w_.resize(at(neighbours().totalPairs()));
     ops::pairWeights(*kernel_, neighbours(), w_);
-    if (settings_.pressureOrderingBands)
+    if (settings_.pressureOrderingBands && (newOrder || spatialOrder_.order().size() != n))
         spatialOrder_.compute(x, kernel_->cutoff());
 }
 
@@ -590,7 +590,15 @@ void FvpSystem::solvePressure(double dt, double t, long stepIndex, long correcto
     LinearSolveReport r;
     {
         auto scope = timedScope(timers_, "pressure solve");
-        pressureSolver_->setMatrix(A_);
+        // Correctors after the first may keep the solver's preconditioner (iccg reuseFactor)
+        // when the unknowns are those it was built for.
+        const auto unknowns = pressureMap_.particles();
+        if (corrector > 0 && std::ranges::equal(unknowns, factoredUnknowns_)) {
+            pressureSolver_->updateMatrix(A_);
+        } else {
+            pressureSolver_->setMatrix(A_);
+            factoredUnknowns_.assign(unknowns.begin(), unknowns.end());
+        }
         r = pressureSolver_->solve(b_, x_);
     }
     report_.pressureIterations.push_back(r.iterations);
@@ -1034,7 +1042,9 @@ void FvpSystem::fluidStep(double t, double dt, long stepIndex) {
                     fmt::format("{} particle {}", toString(static_cast<ParticleType>(f_->type[i])),
                                 i),
                     stepIndex, t + dt, "reduce deltaT or the CFL number (timeStep.courant)");
-        buildNeighbours(xStar_);
+        // The unknowns keep the first corrector's numbering for the whole step (a function of
+        // the step's initial state), so that a preconditioner may serve all correctors.
+        buildNeighbours(xStar_, k == 0);
         {
             auto scope = timedScope(timers_, "assembly");
             detectSurface();

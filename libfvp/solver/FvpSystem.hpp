@@ -146,7 +146,9 @@ private:
 
     void setUpGroups();
     void moveBoundaries(double t, double dt);
-    void buildNeighbours(std::span<const Vector> x);
+    /// Neighbours and pair weights of the positions x; newOrder: the PPE unknowns' spatial
+    /// order from x too (else the last one is kept while the particle count is unchanged).
+    void buildNeighbours(std::span<const Vector> x, bool newOrder);
     void detectSurface();
     void setPressureTypes();
     void provisionalVelocity(double dt, std::span<const Vector> uStar);
@@ -208,6 +210,7 @@ private:
     UnknownMap pressureMap_, velocityMap_;
     /// Numbering of the PPE unknowns (pressureOrdering), for the neighbour list's positions.
     SpatialOrder spatialOrder_;
+    std::vector<Label> factoredUnknowns_; ///< unknowns of the pressure solver's last setMatrix
     SparseMatrix A_, M_;
     DenseVector b_, x_, rhs_, sol_;
     std::vector<BoundaryForce> forces_;

@@ -37,6 +37,8 @@ public:
     Label particle(int k) const { return particle_[static_cast<std::size_t>(k)]; }
     int size() const { return static_cast<int>(particle_.size()); }
     std::span<const int> indices() const { return index_; }
+    /// The particle of each compact index, in order.
+    std::span<const Label> particles() const { return particle_; }
 
 private:
     std::vector<int> index_;

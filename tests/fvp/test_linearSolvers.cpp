@@ -221,6 +221,25 @@ TEST_P(FvpLinearSolverProperties, NewValuesOnTheSamePatternGiveTheNewSolution) {
     }
 }
 
+TEST_P(FvpLinearSolverProperties, UpdatedMatrixGivesItsOwnSolution) {
+    // updateMatrix (the next PISO corrector): a solver may keep its preconditioner, but the
+    // solution is always that of the new matrix, to the tolerance.
+    const SparseMatrix A = poisson(20, 20);
+    const SparseMatrix B = poisson(20, 20, 4.2);
+    const SparseMatrix C = poisson(10, 10, 4.2); // another size: the solver must rebuild
+    solver->setMatrix(A);
+    for (const SparseMatrix* M : {&B, &A, &C}) {
+        solver->updateMatrix(*M);
+        const DenseVector xStar = knownSolution(M->rows());
+        const DenseVector b = *M * xStar;
+        DenseVector x;
+        const LinearSolveReport r = solver->solve(b, x);
+        EXPECT_TRUE(r.converged);
+        EXPECT_LE(trueResidual(*M, b, x), solver->tolerance() * (1.0 + 1e-6));
+        EXPECT_LT((x - xStar).norm() / xStar.norm(), 1e-6);
+    }
+}
+
 TEST_P(FvpLinearSolverProperties, IsBitwiseDeterministic) {
     const SparseMatrix A = poisson(100, 100);
     const DenseVector b = A * knownSolution(A.rows());
@@ -474,19 +493,23 @@ TEST(FvpIccg, ConvergesFasterThanJacobiOnThePoissonProblem) {
     EXPECT_LT(2 * itIccg, itJacobi) << "iccg " << itIccg << ", jacobiCG " << itJacobi;
 }
 
-/// iccg with `blocks` diagonal blocks, from a model block as a case writes it.
-std::unique_ptr<linearSolvers::Iccg> makeBlockIccg(long blocks, double tolerance = 1.0e-9) {
+/// iccg with the coefficients `coeffs` (YAML flow map), from a model block as a case writes it.
+std::unique_ptr<linearSolvers::Iccg> makeIccgWith(const std::string& coeffs) {
     registerFvpModels();
     ParameterSchema s("fvpSolution");
     s.model("pressure", "fvpLinearSolver").required().doc("pressure solver");
-    const std::string yaml = fmt::format(
-        "pressure: {{type: iccg, iccg: {{tolerance: {:.17g}, blocks: {}}}}}\n", tolerance, blocks);
+    const std::string yaml = fmt::format("pressure: {{type: iccg, iccg: {}}}\n", coeffs);
     const ParameterValues p = s.read(Dictionary::fromString(yaml, "fvpSolution.yaml"));
     auto solver = LinearSolverFactory::instance().create(p.model("pressure"));
     auto* raw = dynamic_cast<linearSolvers::Iccg*>(solver.get());
     EXPECT_NE(raw, nullptr);
     solver.release();
     return std::unique_ptr<linearSolvers::Iccg>(raw);
+}
+
+/// iccg with `blocks` diagonal blocks.
+std::unique_ptr<linearSolvers::Iccg> makeBlockIccg(long blocks, double tolerance = 1.0e-9) {
+    return makeIccgWith(fmt::format("{{tolerance: {:.17g}, blocks: {}}}", tolerance, blocks));
 }
 
 TEST(FvpIccg, BlockFactorIsTheIc0OfEachDiagonalBlock) {
@@ -560,6 +583,57 @@ TEST(FvpIccg, BlocksSolveTheSameSystemForAnyThreadCount) {
         if (blocks == 2)
             EXPECT_LE(iterations[0], oneBlock * 4 / 3) << "2 blocks: one cut (111 against 88)";
     }
+}
+
+/// iccg with the given reuseFactor.
+std::unique_ptr<linearSolvers::Iccg> makeReuseIccg(bool reuse) {
+    return makeIccgWith(fmt::format("{{reuseFactor: {}}}", reuse));
+}
+
+TEST(FvpIccg, ReuseFactorKeepsTheFactorOverUpdatesOfTheSameSize) {
+    // A corrector's matrix: the same irregular pattern with values a few per cent off.
+    const SparseMatrix A = irregularMMatrix(40, 40, 5);
+    SparseMatrix B = A;
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(-0.02, 0.02);
+    for (Eigen::Index j = 0; j < B.outerSize(); ++j)
+        for (SparseMatrix::InnerIterator it(B, j); it; ++it)
+            if (it.row() > it.col()) {
+                const double f = 1.0 + u(rng);
+                it.valueRef() *= f;
+                B.coeffRef(it.col(), it.row()) *= f; // keep B symmetric
+            }
+    const DenseVector xStar = knownSolution(A.rows());
+    const DenseVector b = B * xStar;
+
+    const auto fresh = makeReuseIccg(false);
+    fresh->setMatrix(A);
+    fresh->updateMatrix(B); // reuseFactor false: a new factor, that of B
+    EXPECT_EQ(fresh->factorisations(), 2);
+    DenseVector xFresh;
+    const LinearSolveReport rFresh = fresh->solve(b, xFresh);
+
+    const auto kept = makeReuseIccg(true);
+    kept->setMatrix(A);
+    const SparseMatrix factorOfA = kept->factor();
+    kept->updateMatrix(B);
+    EXPECT_EQ(kept->factorisations(), 1);
+    const SparseMatrix factorNow = kept->factor();
+    EXPECT_EQ((factorNow - factorOfA).norm(), 0.0) << "the factor of A is kept";
+    DenseVector xKept;
+    const LinearSolveReport rKept = kept->solve(b, xKept);
+    ASSERT_TRUE(rFresh.converged);
+    ASSERT_TRUE(rKept.converged);
+    EXPECT_LE(trueResidual(B, b, xKept), 1e-9 * (1.0 + 1e-6)) << "CG solves B, not A";
+    // A's factor is nearly as good for B as B's own.
+    EXPECT_LE(rKept.iterations, rFresh.iterations + 3);
+
+    // Another size, or setMatrix, always factorises.
+    const SparseMatrix C = irregularMMatrix(30, 30, 7);
+    kept->updateMatrix(C);
+    EXPECT_EQ(kept->factorisations(), 2);
+    kept->setMatrix(C);
+    EXPECT_EQ(kept->factorisations(), 3);
 }
 
 TEST(FvpIccg, MoreBlocksThanRowsIsOneRowPerBlock) {
