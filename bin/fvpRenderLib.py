@@ -2,10 +2,11 @@
 
 2-D particle views in the manner of the paper's snapshot figures: every particle a disc of the
 particle spacing, a fixed camera on the tank (the first frame's extent), a colour bar and the
-time. Only VTK's own Python API (vtkmodules) is used, so the same code runs under Debian's
-/usr/bin/python3 with python3-vtk9 and under ParaView's pvbatch/pvpython (python3-paraview),
-whose Python carries its own vtkmodules; Debian bookworm cannot install python3-paraview next to
-libvtk9-dev, so the build machine uses the first and a viewing machine may use the second.
+time. The scene here uses only VTK's own Python API (vtkmodules) and runs under Debian's
+/usr/bin/python3 with python3-vtk9; under ParaView's pvbatch (with ParaView's own modules, the
+private copy of python3-paraview that etc/install-paraview-python unpacks, as bookworm cannot
+install it next to libvtk9-dev; fvpParaViewPython.py) the same frames are drawn by a
+paraview.simple pipeline instead (fvpPvRender.py; --backend chooses).
 
     from fvpRenderLib import main
     main(["case/VTK/case.pvd", "--colour", "type", "--times", "latest", "-o", "frame.png"])
@@ -23,7 +24,13 @@ import os
 import sys
 import xml.etree.ElementTree as ET
 
-import numpy as np
+# In pvbatch, ParaView's own vtkmodules must come before Debian's (fvpParaViewPython.py).
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import fvpParaViewPython  # noqa: E402
+
+fvpParaViewPython.use_in_paraview()
+
+import numpy as np  # noqa: E402
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkIdList, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
@@ -500,6 +507,10 @@ def parse(argv):
     p.add_argument("--time-digits", type=int, default=3, help="decimals of the time")
     p.add_argument("--colour-bar", type=float, default=0.16,
                    help="width of the colour bar column, a fraction of the image (0: none)")
+    p.add_argument("--backend", choices=("auto", "vtk", "paraview"), default="auto",
+                   help="who draws: vtk (this module's VTK scene), paraview (a paraview.simple "
+                        "pipeline, bin/fvpPvRender.py; needs pvbatch, e.g. fvpRender --pvbatch) "
+                        "or auto: paraview when paraview.simple is importable, else vtk")
     args = p.parse_args(argv)
     for opt in ("scalar_types", "hide"):
         words = [w for w in getattr(args, opt).split(",") if w]
@@ -542,6 +553,33 @@ def survey(chosen, colouring):
     return present, (lo, hi) if lo <= hi else (0.0, 1.0)
 
 
+def paraview_available():
+    """Is this a ParaView interpreter (pvbatch) with paraview.simple importable? Its vtkmodules
+    are then ParaView's, those this module imported too."""
+    import importlib.util
+    if fvpParaViewPython.paraview_library() is None:
+        return False
+    try:
+        return importlib.util.find_spec("paraview.simple") is not None
+    except ImportError:  # no package paraview at all
+        return False
+
+
+def make_scene(args):
+    """The Scene class of args.backend: this module's, or fvpPvRender's ParaView one."""
+    backend = args.backend
+    if backend == "auto":
+        backend = "paraview" if paraview_available() else "vtk"
+    if backend == "vtk":
+        return Scene
+    if not paraview_available():
+        raise RenderError("--backend paraview: paraview.simple cannot be imported; run under "
+                          "pvbatch with ParaView's Python modules (fvpRender --pvbatch, or "
+                          "bin/fvpPvbatch; etc/install-paraview-python installs them)")
+    from fvpPvRender import PvScene
+    return PvScene
+
+
 def render(args):
     """Render the frames of args (parsed by parse); returns the PNG paths written."""
     frames = read_series(args.series)
@@ -561,7 +599,7 @@ def render(args):
     present, value_range = survey(chosen, colouring)
     if args.range:
         value_range = tuple(args.range)
-    scene = Scene(args, bounds, spacing, colouring, value_range, present)
+    scene = make_scene(args)(args, bounds, spacing, colouring, value_range, present)
     written = []
     for k, (t, vtu) in chosen:
         frame = Frame(vtu, t)
@@ -570,6 +608,8 @@ def render(args):
         scene.render(frame, path)
         written.append(path)
         print(f"fvpRender: {path} (t = {frame.time:g} s, {len(frame.points)} particles)")
+    if hasattr(scene, "close"):
+        scene.close()
     return written
 
 
