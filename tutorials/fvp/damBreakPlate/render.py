@@ -3,7 +3,9 @@
 
   fvpRender --script render.py            (Allrun does this; headless through Xvfb)
   fvpRender --script render.py -t all     every frame (an animation); any fvpRender option
-  pvbatch render.py                       with ParaView's Python, under X
+  fvpPvbatch render.py                    drawn by ParaView (pvbatch, paraview.simple),
+                                          headless; needs etc/install-paraview-python
+  pvbatch render.py                       the same under X (e.g. xvfb-run -a pvbatch ...)
 
 Frames: render/<case>_<colouring>_<frame>.png. Options: fvpRender --help.
 """
