@@ -296,6 +296,11 @@ ParameterSchema BoomerAmg::schema() {
         .max(static_cast<double>(mostLevels))
         .doc("most levels of the multigrid hierarchy (its coarsest is solved directly when it "
              "has at most 9 rows, else smoothed)");
+    s.boolean("reuseHierarchy")
+        .defaultValue(true)
+        .doc("keep the hierarchy of a step's first PISO corrector for its other correctors when "
+             "the unknowns are the same (CG on each corrector's matrix with the kept V-cycle); "
+             "false rebuilds it at every corrector");
     return s;
 }
 
@@ -323,6 +328,7 @@ BoomerAmg::BoomerAmg(const ModelChoice& choice)
             }
         impl_->aggressiveLevels = static_cast<int>(p.integer("aggressiveLevels"));
         impl_->maxLevels = static_cast<int>(p.integer("maxLevels"));
+        reuseHierarchy_ = p.boolean("reuseHierarchy");
     }
     acquireRuntime(name());
 }
@@ -364,6 +370,7 @@ void check(HYPRE_Int code, const char* call, const std::string& solver) {
 
 void BoomerAmg::setMatrix(const SparseMatrix& A) {
     A_ = nullptr;
+    reused_ = false;
     Impl& m = *impl_;
     m.destroySolvers();
     linear::checkMatrix(A, name());
@@ -375,6 +382,7 @@ void BoomerAmg::setMatrix(const SparseMatrix& A) {
     // The smoothers divide by the diagonal: a_ii <= 0 is not SPD, and would be a NaN later.
     linear::positiveDiagonal(A, name(), m.diagonal);
     if (n == 0) {
+        countSetup();
         A_ = &A;
         return;
     }
@@ -487,8 +495,61 @@ void BoomerAmg::setMatrix(const SparseMatrix& A) {
                 static_cast<double>(hypre_CSRMatrixNumNonzeros(hypre_ParCSRMatrixDiag(levelA[l])) +
                                     hypre_CSRMatrixNumNonzeros(hypre_ParCSRMatrixOffd(levelA[l])));
     m.complexity = A.nonZeros() > 0 ? nnz / static_cast<double>(A.nonZeros()) : 0.0;
+    countSetup();
     A_ = &A;
 }
+
+void BoomerAmg::updateMatrix(const SparseMatrix& A) {
+    const Impl& m = *impl_;
+    if (!reuseHierarchy_ || A_ == nullptr || m.amg == nullptr ||
+        static_cast<HYPRE_BigInt>(A.rows()) != m.vectorSize) {
+        setMatrix(A);
+        return;
+    }
+    A_ = nullptr;
+    linear::checkMatrix(A, name());
+    linear::requireFinite(A, name());
+    linear::positiveDiagonal(A, name(), impl_->diagonal);
+    A_ = &A;
+    reused_ = true;
+}
+
+namespace {
+/// M^-1 r = one V-cycle of a built BoomerAMG hierarchy from z = 0 (the PCG preconditioner of
+/// setMatrix's solves), through the hierarchy's own vectors.
+class VCycle final : public linear::Preconditioner {
+public:
+    VCycle(HYPRE_Solver amg, HYPRE_ParCSRMatrix A, HYPRE_IJVector ijR, HYPRE_ParVector r,
+           HYPRE_IJVector ijZ, HYPRE_ParVector z, const std::vector<HYPRE_BigInt>& index,
+           const std::string& solver)
+        : amg_(amg), A_(A), ijR_(ijR), r_(r), ijZ_(ijZ), z_(z), index_(index), solver_(solver) {}
+    void apply(const DenseVector& r, DenseVector& z) const override {
+        const auto n = static_cast<HYPRE_Int>(r.size());
+        z.setZero();
+        check(HYPRE_IJVectorSetValues(ijR_, n, index_.data(), r.data()), "HYPRE_IJVectorSetValues",
+              solver_);
+        check(HYPRE_IJVectorSetValues(ijZ_, n, index_.data(), z.data()), "HYPRE_IJVectorSetValues",
+              solver_);
+        HYPRE_ClearAllErrors();
+        const HYPRE_Int code = HYPRE_BoomerAMGSolve(amg_, A_, r_, z_);
+        HYPRE_ClearAllErrors(); // one cycle with tolerance 0 "does not converge": expected
+        if (code & HYPRE_ERROR_MEMORY)
+            check(code, "HYPRE_BoomerAMGSolve", solver_);
+        check(HYPRE_IJVectorGetValues(ijZ_, n, index_.data(), z.data()), "HYPRE_IJVectorGetValues",
+              solver_);
+    }
+
+private:
+    HYPRE_Solver amg_;
+    HYPRE_ParCSRMatrix A_;
+    HYPRE_IJVector ijR_;
+    HYPRE_ParVector r_;
+    HYPRE_IJVector ijZ_;
+    HYPRE_ParVector z_;
+    const std::vector<HYPRE_BigInt>& index_;
+    const std::string& solver_;
+};
+} // namespace
 
 LinearSolveReport BoomerAmg::solve(const DenseVector& b, DenseVector& x) {
     linear::prepareSolve(A_, b, x, name());
@@ -498,6 +559,12 @@ LinearSolveReport BoomerAmg::solve(const DenseVector& b, DenseVector& x) {
         return report;
     const Eigen::Index n = b.size();
     Impl& m = *impl_;
+    if (reused_) {
+        // The kept hierarchy (of the matrix of the last setMatrix) preconditions CG on A_.
+        const VCycle cycle(m.amg, m.parA, m.ijB, m.parB, m.ijX, m.parX, m.index, name());
+        return linear::preconditionedCg(*A_, b, x, cycle, controls_.tolerance,
+                                        controls_.maxIterations, work_);
+    }
     const auto hn = static_cast<HYPRE_Int>(n);
     double residual = linear::residual(*A_, b, x, m.r) / bNorm;
     long iterations = 0;

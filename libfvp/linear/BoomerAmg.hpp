@@ -32,6 +32,12 @@
 //   with the iterations left. Non-convergence is reported (converged = false), never thrown:
 //   the caller names the step and raises the NumericalError (LinearSolver.hpp).
 //
+//   updateMatrix(A) with reuseHierarchy (the next PISO corrector, same unknowns): the
+//   hierarchy of the last setMatrix is kept, and solve runs CG here (linear::preconditionedCg,
+//   the products with the new A) with that hierarchy's V-cycle from z = 0 as M^-1 r. The setup
+//   is the larger part of an AMG solve on the PPE, and a step's correctors differ only by the
+//   particles' displacement within the step.
+//
 //   Determinism: hypre (Debian's build has no OpenMP) runs serially on one rank, its PMIS/HMIS
 //   random measures are seeded with a constant, so x is bitwise the same for any
 //   OMP_NUM_THREADS and for repeated solves.
@@ -57,7 +63,7 @@
 //       type: boomerAMG
 //       boomerAMG: { tolerance: 1e-9, maxIterations: 500, strongThreshold: 0.25,
 //                    coarsening: hmis, interpolation: direct, relaxation: hybridGaussSeidel,
-//                    aggressiveLevels: 0, maxLevels: 25 }
+//                    aggressiveLevels: 0, maxLevels: 25, reuseHierarchy: true }
 //
 // Parameters
 //     tolerance         -  default 1e-9, in (0, 1)   relative residual ||b - A x||_2 / ||b||_2
@@ -70,6 +76,7 @@
 //                                                    symmetricGaussSeidel | l1Jacobi | chebyshev
 //     aggressiveLevels  -  default 0, 0..50          levels of aggressive coarsening
 //     maxLevels         -  default 25, 2..50         most levels of the hierarchy
+//     reuseHierarchy    -  default true              keep it over a step's correctors
 //
 // References
 //   J. W. Ruge, K. Stueben, in Multigrid Methods (S. F. McCormick, ed.), SIAM (1987) 73-130.
@@ -107,6 +114,9 @@ public:
     ~BoomerAmg() override;
 
     void setMatrix(const SparseMatrix& A) override;
+    /// With reuseHierarchy and A of the last setMatrix's size: keep the hierarchy (see above);
+    /// else setMatrix(A).
+    void updateMatrix(const SparseMatrix& A) override;
     LinearSolveReport solve(const DenseVector& b, DenseVector& x) override;
     double tolerance() const override { return controls_.tolerance; }
     long maxIterations() const { return controls_.maxIterations; }
@@ -121,6 +131,9 @@ private:
     linear::SolverControls controls_;
     const SparseMatrix* A_ = nullptr;
     std::unique_ptr<Impl> impl_;
+    bool reuseHierarchy_ = true; ///< the 'reuseHierarchy' parameter
+    bool reused_ = false;        ///< A_ is not the matrix the hierarchy was built from
+    linear::CgWorkspace work_;
 };
 
 } // namespace fvp::linearSolvers

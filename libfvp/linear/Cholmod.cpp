@@ -106,6 +106,7 @@ void Cholmod::setMatrix(const SparseMatrix& A) {
         }
     }
     impl_->factored = true;
+    countSetup();
     A_ = &A;
 }
 

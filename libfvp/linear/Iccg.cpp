@@ -122,7 +122,7 @@ void Iccg::setMatrix(const SparseMatrix& A) {
     lastShift_ = alpha;
     if (alpha > 0.0)
         ++shiftCount_;
-    ++factorisations_;
+    countSetup();
     A_ = &A;
 }
 

@@ -98,8 +98,6 @@ public:
     double lastShift() const { return lastShift_; }
     /// Number of factorisations since construction that needed a shift.
     long shiftCount() const { return shiftCount_; }
-    /// Number of factorisations since construction.
-    long factorisations() const { return factorisations_; }
     /// The factor of the last setMatrix (valid until the next one; updateMatrix keeps it).
     Factor factor() const;
 
@@ -136,7 +134,6 @@ private:
     long failedRow_ = -1;
     double lastShift_ = 0.0;
     long shiftCount_ = 0;
-    long factorisations_ = 0;
     bool reuseFactor_ = true; ///< the 'reuseFactor' parameter
     linear::CgWorkspace work_;
 };

@@ -20,6 +20,7 @@ void JacobiCg::setMatrix(const SparseMatrix& A) {
     linear::requireFinite(A, name());
     linear::positiveDiagonal(A, name(), invDiag_);
     invDiag_ = invDiag_.cwiseInverse();
+    countSetup();
     A_ = &A;
 }
 

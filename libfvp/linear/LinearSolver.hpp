@@ -96,9 +96,17 @@ public:
     virtual LinearSolveReport solve(const DenseVector& b, DenseVector& x) = 0;
     /// Relative residual the solver aims for.
     virtual double tolerance() const = 0;
+    /// Preconditioners (factorisations, hierarchies) built since construction: one per
+    /// setMatrix, none for an updateMatrix that kept the last one.
+    long setups() const { return setups_; }
+
+protected:
+    /// A concrete solver's setMatrix calls this once it has built its preconditioner.
+    void countSetup() { ++setups_; }
 
 private:
     std::string name_;
+    long setups_ = 0;
 };
 
 using LinearSolverFactory = LinearSolver::Factory;

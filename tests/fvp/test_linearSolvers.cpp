@@ -228,8 +228,14 @@ TEST_P(FvpLinearSolverProperties, UpdatedMatrixGivesItsOwnSolution) {
     const SparseMatrix B = poisson(20, 20, 4.2);
     const SparseMatrix C = poisson(10, 10, 4.2); // another size: the solver must rebuild
     solver->setMatrix(A);
+    EXPECT_EQ(solver->setups(), 1);
     for (const SparseMatrix* M : {&B, &A, &C}) {
+        const long before = solver->setups();
         solver->updateMatrix(*M);
+        if (M == &C)
+            EXPECT_EQ(solver->setups(), before + 1) << "another size needs a new setup";
+        else
+            EXPECT_LE(solver->setups(), before + 1);
         const DenseVector xStar = knownSolution(M->rows());
         const DenseVector b = *M * xStar;
         DenseVector x;
@@ -609,7 +615,7 @@ TEST(FvpIccg, ReuseFactorKeepsTheFactorOverUpdatesOfTheSameSize) {
     const auto fresh = makeReuseIccg(false);
     fresh->setMatrix(A);
     fresh->updateMatrix(B); // reuseFactor false: a new factor, that of B
-    EXPECT_EQ(fresh->factorisations(), 2);
+    EXPECT_EQ(fresh->setups(), 2);
     DenseVector xFresh;
     const LinearSolveReport rFresh = fresh->solve(b, xFresh);
 
@@ -617,7 +623,7 @@ TEST(FvpIccg, ReuseFactorKeepsTheFactorOverUpdatesOfTheSameSize) {
     kept->setMatrix(A);
     const SparseMatrix factorOfA = kept->factor();
     kept->updateMatrix(B);
-    EXPECT_EQ(kept->factorisations(), 1);
+    EXPECT_EQ(kept->setups(), 1);
     const SparseMatrix factorNow = kept->factor();
     EXPECT_EQ((factorNow - factorOfA).norm(), 0.0) << "the factor of A is kept";
     DenseVector xKept;
@@ -631,9 +637,9 @@ TEST(FvpIccg, ReuseFactorKeepsTheFactorOverUpdatesOfTheSameSize) {
     // Another size, or setMatrix, always factorises.
     const SparseMatrix C = irregularMMatrix(30, 30, 7);
     kept->updateMatrix(C);
-    EXPECT_EQ(kept->factorisations(), 2);
+    EXPECT_EQ(kept->setups(), 2);
     kept->setMatrix(C);
-    EXPECT_EQ(kept->factorisations(), 3);
+    EXPECT_EQ(kept->setups(), 3);
 }
 
 TEST(FvpIccg, MoreBlocksThanRowsIsOneRowPerBlock) {

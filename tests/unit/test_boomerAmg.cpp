@@ -465,6 +465,50 @@ TEST(BoomerAmg, DoesNotDependOnTheThreadCountNorOnRepetition) {
     }
 }
 
+TEST(BoomerAmg, ReuseHierarchyKeepsTheSetupOverUpdatesOfTheSameSize) {
+    SKIP_WITHOUT_HYPRE();
+    // A corrector's matrix: the PPE-like pattern with the values a few per cent off.
+    const SparseMatrix A = ppeLike(80, 40);
+    SparseMatrix B = A;
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(-0.02, 0.02);
+    for (Eigen::Index j = 0; j < B.outerSize(); ++j)
+        for (SparseMatrix::InnerIterator it(B, j); it; ++it)
+            if (it.row() > it.col()) {
+                const double f = 1.0 + u(rng);
+                it.valueRef() *= f;
+                B.coeffRef(it.col(), it.row()) *= f;
+            }
+    const DenseVector b = B * knownSolution(B.rows());
+    const auto fresh = makeSolver(amg, "reuseHierarchy: false");
+    const auto kept = makeSolver(amg);
+    fresh->setMatrix(A);
+    fresh->updateMatrix(B);
+    EXPECT_EQ(fresh->setups(), 2);
+    kept->setMatrix(A);
+    kept->updateMatrix(B);
+    EXPECT_EQ(kept->setups(), 1);
+    DenseVector xFresh, xKept;
+    const LinearSolveReport rFresh = fresh->solve(b, xFresh);
+    const LinearSolveReport rKept = kept->solve(b, xKept);
+    ASSERT_TRUE(rFresh.converged);
+    ASSERT_TRUE(rKept.converged);
+    EXPECT_LE(trueResidual(B, b, xKept), 1e-9 * (1.0 + 1e-6)) << "CG solves B, not A";
+    EXPECT_LE(rKept.iterations, rFresh.iterations + 3)
+        << "A's hierarchy preconditions B nearly as well as B's own";
+    // Repeated and threaded: the kept path is deterministic too.
+    DenseVector again;
+    kept->solve(b, again);
+    EXPECT_TRUE(bitwiseEqual(xKept, again));
+    // Another size always builds a new hierarchy.
+    const SparseMatrix C = ppeLike(40, 25);
+    kept->updateMatrix(C);
+    EXPECT_EQ(kept->setups(), 2);
+    DenseVector xC;
+    const DenseVector bC = C * knownSolution(C.rows());
+    EXPECT_TRUE(kept->solve(bC, xC).converged);
+}
+
 TEST(BoomerAmg, SeveralSolversAndMatricesOfOtherSizesCoexist) {
     SKIP_WITHOUT_HYPRE();
     // One process, one MPI and hypre initialisation: solvers of different sizes, a matrix
