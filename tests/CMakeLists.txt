@@ -3,7 +3,7 @@ include(GoogleTest)
 # Unit tests: every tests/unit/*.cpp goes into one GoogleTest executable, label "unit".
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(unitTests ${unit_sources})
-target_link_libraries(unitTests PRIVATE OpenFVP::coupling GTest::gtest GTest::gtest_main openfvp_warnings)
+target_link_libraries(unitTests PRIVATE OpenFVP::coupling openfvp_testsupport GTest::gtest GTest::gtest_main openfvp_warnings)
 target_compile_definitions(unitTests PRIVATE
     OPENFVP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     OPENFVP_VALIDATION_DIR="${PROJECT_SOURCE_DIR}/../shared/validation")

@@ -13,6 +13,8 @@
 #include "libfvp/linear/LinearSolver.hpp"
 #include "libfvp/registerFvpModels.hpp"
 
+#include "TestMatrices.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -599,16 +601,7 @@ std::unique_ptr<linearSolvers::Iccg> makeReuseIccg(bool reuse) {
 TEST(FvpIccg, ReuseFactorKeepsTheFactorOverUpdatesOfTheSameSize) {
     // A corrector's matrix: the same irregular pattern with values a few per cent off.
     const SparseMatrix A = irregularMMatrix(40, 40, 5);
-    SparseMatrix B = A;
-    std::mt19937_64 rng(3);
-    std::uniform_real_distribution<double> u(-0.02, 0.02);
-    for (Eigen::Index j = 0; j < B.outerSize(); ++j)
-        for (SparseMatrix::InnerIterator it(B, j); it; ++it)
-            if (it.row() > it.col()) {
-                const double f = 1.0 + u(rng);
-                it.valueRef() *= f;
-                B.coeffRef(it.col(), it.row()) *= f; // keep B symmetric
-            }
+    const SparseMatrix B = test::perturbedSymmetric(A, 0.02, 3);
     const DenseVector xStar = knownSolution(A.rows());
     const DenseVector b = B * xStar;
 

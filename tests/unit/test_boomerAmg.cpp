@@ -26,6 +26,8 @@
 #include "libfvp/solver/FvpSettings.hpp"
 #include "libfvp/solver/FvpSystem.hpp"
 
+#include "TestMatrices.hpp"
+
 #include <Eigen/SparseCholesky>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -469,16 +471,7 @@ TEST(BoomerAmg, ReuseHierarchyKeepsTheSetupOverUpdatesOfTheSameSize) {
     SKIP_WITHOUT_HYPRE();
     // A corrector's matrix: the PPE-like pattern with the values a few per cent off.
     const SparseMatrix A = ppeLike(80, 40);
-    SparseMatrix B = A;
-    std::mt19937_64 rng(3);
-    std::uniform_real_distribution<double> u(-0.02, 0.02);
-    for (Eigen::Index j = 0; j < B.outerSize(); ++j)
-        for (SparseMatrix::InnerIterator it(B, j); it; ++it)
-            if (it.row() > it.col()) {
-                const double f = 1.0 + u(rng);
-                it.valueRef() *= f;
-                B.coeffRef(it.col(), it.row()) *= f;
-            }
+    const SparseMatrix B = test::perturbedSymmetric(A, 0.02, 3);
     const DenseVector b = B * knownSolution(B.rows());
     const auto fresh = makeSolver(amg, "reuseHierarchy: false");
     const auto kept = makeSolver(amg);
