@@ -3,7 +3,10 @@
 # waltonBraun plugin against it with find_package(OpenFVP), run the tutorial's binary
 # collision with the installed demFlow, and check that the log names the plugin's model and
 # that the measured restitution and contact time match the law (the tutorial's
-# checkCollision.py fails beyond 2 %).
+# checkCollision.py fails beyond 2 %). Then the same collision again from its initial state on 2
+# threads with every parallel loop threaded (OMP_NUM_THREADS=2 OPENFVP_PARALLEL_THRESHOLD=1, as
+# tests/tutorials/runTutorial.sh --threads does for the other tutorials): its final state must
+# equal the one-thread run's bit for bit.
 set -euo pipefail
 build_dir=$1
 source_dir=$2
@@ -26,4 +29,33 @@ grep "waltonBraun (plugin)" log.demFlow
 "$work/prefix/bin/fvpInfo" --lib "$plugin" demNormalContact waltonBraun | tee fvpInfo.txt
 grep -q "restitution" fvpInfo.txt
 grep -q "^PASS" results.md
+
+# -- 1 against 2 threads ----------------------------------------------------------------------
+timeDirs() { # the time directories of a case (numeric names holding state.fvp), by value
+    local d n
+    for d in "$1"/*/; do
+        n=$(basename "$d")
+        if [[ $n =~ ^-?[0-9.]+(e[-+]?[0-9]+)?$ && -f $d/state.fvp ]]; then echo "$n"; fi
+    done | sort -g
+}
+first=$(timeDirs . | head -1) final=$(timeDirs . | tail -1)
+[ -n "$first" ] && [ "$first" != "$final" ] || { echo "contact-law plugin test: the run wrote no results"; exit 1; }
+# The run's inputs only (the plugin through a link: libs: is relative to the case).
+threads="$work/tree/tutorials/plugins/threads"
+mkdir "$threads"
+cp -r system constant "$first" "$threads/"
+ln -s "$PWD/plugin" "$threads/plugin"
+# Passive waiting: spinning threads cost much more than the tiny loops on a busy machine.
+(cd "$threads" && PATH=/usr/bin:/bin OMP_NUM_THREADS=2 OMP_WAIT_POLICY=passive \
+    OPENFVP_PARALLEL_THRESHOLD=1 "$work/prefix/bin/demFlow" > log.demFlow 2>&1) ||
+    { tail -20 "$threads/log.demFlow"; echo "contact-law plugin test: the 2-thread run failed"; exit 1; }
+grep -q "waltonBraun (plugin)" "$threads/log.demFlow"
+[ "$(timeDirs "$threads" | tail -1)" = "$final" ] ||
+    { echo "contact-law plugin test: the 2-thread run ended at $(timeDirs "$threads" | tail -1), the 1-thread run at $final"; exit 1; }
+if ! cmp -- "$threads/$final/state.fvp" "$final/state.fvp"; then
+    echo "contact-law plugin test: FAIL: the final state $final/state.fvp of the 2-thread run differs from the 1-thread run's"
+    exit 1
+fi
+echo "contact-law plugin test: final state $final bitwise equal on 1 and 2 threads" \
+     "($(sed -n 's/^index: *//p' "$final/time.yaml") steps, every parallel loop threaded)"
 echo "contact-law plugin test: OK"
