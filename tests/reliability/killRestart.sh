@@ -4,12 +4,17 @@
 #   killRestart.sh <binDir> <caseTemplate> <kills> <seed>
 #
 # The template (system/, constant/; logInterval 1) is pre-processed with particleGen, run once
-# unbroken (the reference), then <kills> times: a fresh copy is started and killed with SIGKILL
-# at a random moment — once its log shows a random step k, after a further random delay of up
-# to two steps' wall time (seeded: the same seed gives the same k and delays; both are logged,
-# with the step the run had actually reached: on a busy machine the kill lands later, mostly
-# during a write, the moment that matters most) — and restarted with startFrom: latestTime
-# until it finishes. Every kill must leave only complete time directories:
+# unbroken (the reference), then until <kills> runs have been killed mid-run: a fresh copy is
+# started and killed with SIGKILL at a random moment — once its log shows a random step k, after
+# a further random delay of up to two steps' wall time (seeded: the same seed gives the same
+# sequence of k and delays; both are logged, with the step the run had actually reached: on a
+# busy machine the kill lands later, mostly during a write, the moment that matters most) — and
+# restarted with startFrom: latestTime until it finishes. A run counts as killed only when it
+# died of the SIGKILL (wait status 137); one that had finished before its kill (k near the end,
+# a late kill on a busy machine) is checked all the same but not counted, the upper bound of
+# the delay is halved for the draws that follow, and another moment is drawn. At most
+# <kills> + <kills>/2 + 2 runs are started; fewer than <kills> kills in them is a failure.
+# Every kill must leave only complete time directories:
 # each directory a restart could start from holds the same state file, bit for bit, as the
 # reference's directory of that name, and the restarted run must end with the reference's final
 # state, bit for bit. Hidden leftovers of interrupted writes (.<t>.writing) are allowed and
@@ -49,21 +54,32 @@ echo "killRestart: $solver on $(basename "$template"): reference run $steps step
      "$(timeDirs "$work/reference" | wc -l) time directories, final time $final; seed $seed"
 
 RANDOM=$seed
-failures=0 leftovers=0 finishedEarly=0
-for k in $(seq 1 "$kills"); do
+failures=0 leftovers=0 finishedEarly=0 killed=0 run=0
+maxRuns=$(( kills + kills / 2 + 2 )) maxDelayMs=$(( 2 * stepMs ))
+while (( killed < kills && run < maxRuns )); do
+    run=$((run + 1))
     atStep=$(( 1 + (RANDOM * 32768 + RANDOM) % (steps > 1 ? steps - 1 : 1) ))
-    delay=$(( (RANDOM * 32768 + RANDOM) % (2 * stepMs) ))
-    c=$work/kill$k
+    delay=$(( (RANDOM * 32768 + RANDOM) % (maxDelayMs > 0 ? maxDelayMs : 1) ))
+    c=$work/run$run
     cp -r "$work/base" "$c"
     (cd "$c" && exec "$solver" >"log.$solver" 2>&1) &
     pid=$!
     # Follow the log (tail ends with the solver) until step k shows.
     { tail -n +1 -F -s 0.01 --pid="$pid" "$c/log.$solver" 2>/dev/null || true; } | grep -Eqm1 "step +$atStep " || true
     sleep "$(printf '%d.%03d' $((delay / 1000)) $((delay % 1000)))"
-    if kill -KILL "$pid" 2>/dev/null; then state=killed; else state="had finished"; finishedEarly=$((finishedEarly + 1)); fi
-    wait "$pid" 2>/dev/null || true
+    kill -KILL "$pid" 2>/dev/null || true
+    status=0
+    wait "$pid" 2>/dev/null || status=$?
+    if [ "$status" -eq 137 ]; then # 128 + SIGKILL: the run died of the kill, mid-run
+        killed=$((killed + 1))
+        state="killed: kill $killed of $kills"
+    else
+        finishedEarly=$((finishedEarly + 1))
+        maxDelayMs=$(( maxDelayMs / 2 ))
+        state="had finished before the kill (exit $status), not counted; delay bound now $maxDelayMs ms"
+    fi
     lastStep=$(grep -Eo "step +[0-9]+ " "$c/log.$solver" | tail -1 | tr -dc '0-9')
-    state+=" after step ${lastStep:-0}"
+    state+=", after step ${lastStep:-0}"
     latest=$(timeDirs "$c" | tail -1)
     hidden=$(cd "$c" && ls -A | grep -c '^\.' || true)
     leftovers=$((leftovers + hidden))
@@ -77,7 +93,7 @@ for k in $(seq 1 "$kills"); do
     endOk=yes
     [ "$(timeDirs "$c" | tail -1)" = "$final" ] && cmp -s "$c/$final/state.fvp" "$work/reference/$final/state.fvp" || endOk=no
     stale=$(cd "$c" && ls -A | grep -c '^\.' || true)
-    line="kill $k: at step $atStep + $delay ms ($state), latest time $latest, $hidden hidden leftover(s)"
+    line="run $run: at step $atStep + $delay ms ($state), latest time $latest, $hidden hidden leftover(s)"
     line+="; restart finished: $restartOk; final state identical: $endOk"
     if [ -n "$bad" ] || [ "$restartOk" != yes ] || [ "$endOk" != yes ] || [ "$stale" -ne 0 ]; then
         failures=$((failures + 1))
@@ -89,7 +105,11 @@ for k in $(seq 1 "$kills"); do
     fi
     rm -rf "$c"
 done
-echo "killRestart: $kills kills ($finishedEarly runs had finished before their kill)," \
-     "$leftovers hidden leftover(s) of interrupted writes, $failures failure(s)"
-[ "$finishedEarly" -le $((kills / 4)) ] || { echo "killRestart: too few runs were killed mid-way"; exit 1; }
+echo "killRestart: $killed of $kills runs killed mid-run and restarted, in $run runs ($finishedEarly" \
+     "had finished before their kill), $leftovers hidden leftover(s) of interrupted writes, $failures failure(s)"
+(( killed == kills )) || {
+    echo "killRestart: FAIL: only $killed of the $kills runs were killed mid-run in $maxRuns runs:" \
+         "the others finished before their kill (a machine too busy for the drawn kill moments?)"
+    exit 1
+}
 [ "$failures" -eq 0 ]
