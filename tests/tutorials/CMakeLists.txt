@@ -3,7 +3,10 @@
 #   tutorial.<name>          the shortened Allrun, fresh, with one thread (a fixture: its copy is
 #                            kept in tests/tutorials/kept/<name> for the two below)
 #   tutorial.<name>.restart  one of its runs again: half the steps, then restarted from
-#                            latestTime; the final state must equal the fresh run's bitwise
+#                            latestTime; the final state must equal the fresh run's bitwise; for
+#                            demFlow and fvpDemFlow the mid-run state must hold a DEM contact
+#                            history (NO_CONTACT_HISTORY: must hold none, for a run that touches
+#                            nothing)
 #   tutorial.<name>.threads  the same run with 2 threads (every parallel loop threaded); the
 #                            final state must equal the fresh run's bitwise
 # runTutorial.sh describes the modes; each added test repeats a run of a few hundred steps.
@@ -13,14 +16,20 @@ set(tutorial_path "PATH=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}:$ENV{PATH}")
 set(tutorial_runner ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh)
 set(tutorial_kept ${CMAKE_CURRENT_BINARY_DIR}/kept)
 
-# openfvp_tutorial(<name> <tutorialDir> <run> TIMEOUT <s> ARGS <VAR=value... check...>)
+# openfvp_tutorial(<name> <tutorialDir> <run> [NO_CONTACT_HISTORY] TIMEOUT <s>
+#                  ARGS <VAR=value... check...>)
 #   <run>: the case directory of the copy whose run the restart and thread tests repeat.
 function(openfvp_tutorial name dir run)
-    cmake_parse_arguments(T "" "TIMEOUT" "ARGS" ${ARGN})
+    cmake_parse_arguments(T "NO_CONTACT_HISTORY" "TIMEOUT" "ARGS" ${ARGN})
+    set(restart_options "")
+    if(T_NO_CONTACT_HISTORY)
+        set(restart_options --no-contact-history)
+    endif()
     set(kept ${tutorial_kept}/${name})
     add_test(NAME tutorial.${name}
         COMMAND ${tutorial_runner} --keep ${kept} ${PROJECT_SOURCE_DIR}/tutorials/${dir} ${T_ARGS})
-    add_test(NAME tutorial.${name}.restart COMMAND ${tutorial_runner} --restart ${kept} ${run})
+    add_test(NAME tutorial.${name}.restart
+        COMMAND ${tutorial_runner} --restart ${kept} ${run} ${restart_options})
     add_test(NAME tutorial.${name}.threads COMMAND ${tutorial_runner} --threads ${kept} ${run})
     add_test(NAME tutorial.${name}.cleanup COMMAND ${CMAKE_COMMAND} -E rm -rf ${kept})
     set_tests_properties(tutorial.${name} PROPERTIES FIXTURES_SETUP tutorial.${name})
@@ -64,7 +73,10 @@ openfvp_tutorial(fvp.standingWave fvp/standingWave h24 TIMEOUT 300 ARGS
     results.md standingWave.png h24/log.fvpFlow h24/VTK/h24.pvd)
 
 # Coupled (fvpDemFlow) tutorials, shortened: a few hundred steps at dl = 2 mm.
-openfvp_tutorial(fvpDem.floatingCylinder fvpDem/floatingCylinder rho500 TIMEOUT 300 ARGS
+# floatingCylinder: one body floating in the middle of the tank touches neither a wall nor
+# another body, so its restart state has no contact history (damBreakCylinders' has).
+openfvp_tutorial(fvpDem.floatingCylinder fvpDem/floatingCylinder rho500 NO_CONTACT_HISTORY
+    TIMEOUT 300 ARGS
     DENSITIES=500 END_TIME=0.02
     results.md floatingCylinder.png rho500/log.fvpDemFlow rho500/VTK/rho500.pvd
     render/rho500_pressure_0000.png

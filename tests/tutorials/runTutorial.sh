@@ -5,12 +5,15 @@
 #       The fresh run. Environment variables (VAR=value) are passed to its Allrun; each check is
 #       a file that must exist afterwards (relative to the copy). With --keep the copy is made
 #       in DIR (replaced if it exists) and kept for the two modes below.
-#   runTutorial.sh --restart DIR <run>
+#   runTutorial.sh --restart DIR <run> [--no-contact-history]
 #       <run> is a case directory of the kept copy (relative to it, "." for a plain case) that
 #       the fresh run has run. Its run is repeated in a scratch copy from its first time to the
 #       first time the fresh run wrote at least MIN_STEPS (default 100) steps later, or its last
 #       time: half the steps (--max-steps), then restarted with startFrom: latestTime to the
-#       end. The final state must equal the fresh run's state of that time bit for bit.
+#       end. The final state must equal the fresh run's state of that time bit for bit. For the
+#       DEM solvers (demFlow, fvpDemFlow) the state the restart starts from must also hold a
+#       non-empty contact history (dem.contacts.pairs/walls, read by stateEntries.py); with
+#       --no-contact-history (a tutorial whose shortened run touches nothing) it must hold none.
 #   runTutorial.sh --threads DIR <run>
 #       The run repeated from its first time with OMP_NUM_THREADS=2 and
 #       OPENFVP_PARALLEL_THRESHOLD=1 (every parallel loop threaded, even in a small case); the
@@ -35,7 +38,9 @@ timeIndex() { sed -n 's/^index: *//p' "$1/time.yaml" 2>/dev/null || echo 0; }
 
 # -- the restart and thread checks of one run of a kept copy ---------------------------------
 if [[ ${1:-} == --restart || ${1:-} == --threads ]]; then
-    mode=${1#--} kept=$2 run=$3
+    mode=${1#--} kept=$2 run=$3 contactHistory=${4:-}
+    [[ -z $contactHistory || ($mode == restart && $contactHistory == --no-contact-history) ]] ||
+        { echo "runTutorial: unknown option '$contactHistory'"; exit 2; }
     src=$kept/tutorials/x/case/$run
     [ -d "$src" ] || { echo "runTutorial: no run '$run' in $kept (did the fresh test run?)"; exit 1; }
     first=$(timeDirs "$src" | head -1) final=$(timeDirs "$src" | tail -1)
@@ -75,6 +80,33 @@ if [[ ${1:-} == --restart || ${1:-} == --threads ]]; then
         grep -q "^Starting from time $mid " log.restart ||
             { grep "^Starting from" log.restart; echo "runTutorial: the restart did not start from $mid"; exit 1; }
         what="$half of $steps steps, stopped at $mid, restarted from it"
+        if [[ $solver == demFlow || $solver == fvpDemFlow ]]; then
+            # The restart must carry contact history, else "bitwise including the contact
+            # history" would hold vacuously: the state it starts from must hold some.
+            entries=$(/usr/bin/python3 "$root/tests/tutorials/stateEntries.py" "$mid/state.fvp" dem.contacts.) ||
+                { echo "runTutorial: cannot read $mid/state.fvp"; exit 1; }
+            pairs=$(awk '$1 == "dem.contacts.pairs.normal" { print $3 }' <<<"$entries")
+            walls=$(awk '$1 == "dem.contacts.walls.normal" { print $3 }' <<<"$entries")
+            [[ -n $pairs && -n $walls ]] ||
+                { echo "runTutorial: FAIL (restart): $run/$mid/state.fvp has no dem.contacts entries"; exit 1; }
+            if [ -n "$contactHistory" ]; then
+                if (( pairs + walls != 0 )); then
+                    echo "runTutorial: FAIL (restart): the state $run/$mid holds a DEM contact history" \
+                         "($pairs body-body, $walls body-wall contacts) but the test says it has none:" \
+                         "remove --no-contact-history (tests/tutorials/CMakeLists.txt)"
+                    exit 1
+                fi
+                what+=" without contact history (none expected: --no-contact-history)"
+            elif (( pairs + walls == 0 )); then
+                echo "runTutorial: FAIL (restart): the state $run/$mid the restart starts from holds no DEM" \
+                     "contact history (dem.contacts.pairs: 0, dem.contacts.walls: 0), so the restart" \
+                     "check would pass without testing it: restart later, or pass --no-contact-history" \
+                     "if the run can have no contacts"
+                exit 1
+            else
+                what+=" with the contact history of $pairs body-body and $walls body-wall contacts"
+            fi
+        fi
     else
         # Passive waiting: spinning threads cost much more than the tiny loops on a busy machine.
         OMP_NUM_THREADS=2 OMP_WAIT_POLICY=passive OPENFVP_PARALLEL_THRESHOLD=1 "$solver" >log.threads 2>&1 ||
