@@ -1,7 +1,24 @@
 """Read OpenFVP postProcessing .dat files: '# title', '# Time [s]  col [unit] ...', then rows."""
+import os
 import re
+import sys
 
 import numpy as np
+
+
+def input_error(what, where, fix, app=None):
+    """Refuse bad input as the applications do: what, where, how to fix; exit code 2."""
+    app = app or os.path.basename(sys.argv[0])
+    sys.stderr.write(f"{app}: Input error: {what}\n  where: {where}\n  fix:   {fix}\n")
+    raise SystemExit(2)
+
+
+def require_files(paths, fix):
+    """Refuse (input_error) the first path that is not a readable file."""
+    for p in paths:
+        if not os.path.isfile(p):
+            what = f"'{p}' is a directory, not a .dat file" if os.path.isdir(p) else f"no file '{p}'"
+            input_error(what, p, fix)
 
 
 def read_dat(path):
@@ -18,7 +35,8 @@ def read_dat(path):
             if line.strip():
                 rows.append([float(x) for x in line.split()])
     if header is None:
-        raise SystemExit(f"{path}: no '# Time [s] ...' header line: not an OpenFVP .dat file")
+        input_error("no '# Time [s] ...' header line: not an OpenFVP .dat file", path,
+                    "give a time series of a function object (postProcessing/<name>/<time>/*.dat)")
     # Columns are separated by two or more spaces; a column is 'name [unit]' or 'name'.
     cols = [c for c in re.split(r"\s{2,}", header) if c]
     names, units = [], []

@@ -176,11 +176,19 @@ PostProcessResult postProcessCase(const PostProcessOptions& o, std::ostream& log
         for (const auto& d : existing)
             names.push_back(fs::relative(d, runCase.dir()).string());
         const bool one = names.size() == 1;
+        // Where the first time came from: the option that chose it, or the default selection.
+        const InputLocation selectionLocation =
+            !o.timeSpec.empty() ? InputLocation{"command line", "--time", -1, -1}
+            : o.latestTime
+                ? InputLocation{"command line", "--latestTime", -1, -1}
+                : InputLocation{fmt::format("command line (no --time: every saved time, from {})",
+                                            first.name),
+                                "", -1, -1};
         throw InputError(fmt::format("the output {} {} {} already (a run starting at time {} "
                                      "writes there)",
                                      one ? "directory" : "directories", join(names),
                                      one ? "exists" : "exist", first.name),
-                         InputLocation{"command line", "--time", -1, -1},
+                         selectionLocation,
                          fmt::format("start the selection at a later time (--time <t>:), move "
                                      "{} away, or replace {} with --overwrite",
                                      one ? "it" : "them", one ? "it" : "them"));

@@ -888,11 +888,13 @@ void DemSystem::printSetup(std::ostream& os) const {
 DemSystem& demSystemOf(const SolverModule& module, const std::string& functionObject) {
     if (const auto* p = dynamic_cast<const DemProvider*>(&module))
         return p->demSystem();
-    throw Error(fmt::format("function object '{}' needs a DEM solver module (demFlow), but the "
-                            "case runs another solver",
-                            functionObject),
-                "system/controlDict.yaml: functions." + functionObject,
-                "remove the function object, or run the case with solver: demFlow");
+    throw InputError(
+        fmt::format("function object '{}' needs DEM bodies, but the solver module "
+                    "of this case has none",
+                    functionObject),
+        InputLocation{"system/controlDict.yaml", "functions." + functionObject, -1, -1},
+        "remove the function object, or run the case with a DEM solver (solver: "
+        "demFlow, or fvpDemFlow for bodies in a fluid)");
 }
 
 } // namespace fvp::dem

@@ -267,7 +267,8 @@ public:
     virtual DemSystem& demSystem() const = 0;
 };
 
-/// The DemSystem of a module, or an Error naming the function object when it has none.
+/// The DemSystem of a module, or an InputError naming the function object (its key path in
+/// system/controlDict.yaml) when it has none.
 DemSystem& demSystemOf(const SolverModule& module, const std::string& functionObject);
 
 } // namespace fvp::dem

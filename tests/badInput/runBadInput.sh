@@ -4,7 +4,8 @@
 #   runBadInput.sh <caseDir> <binDir> <pluginDir> <makeTestState>
 #
 # <caseDir>/expected describes what must happen:
-#   command: <app> [args...]     app is a program in <binDir>; args are split on white space
+#   command: <app> [args...]     app is a program in <binDir>, else a script of the source
+#                                tree's bin/ (fvpPlot, ...); args are split on white space
 #   exit: <code>                 the exit status the app must return
 #   match: <extended regex>      (one or more) must each match a line of stdout+stderr
 #   nomatch: <extended regex>    (optional, any number) must match no line
@@ -160,10 +161,15 @@ snapshot >"$meta/before"
 read -r -a argv <<<"$(substitute "$command")"
 app=${argv[0]}
 args=("${argv[@]:1}")
-[[ $app != */* && -x $binDir/$app ]] || die "$caseName: '$app' is not a program in $binDir"
+# The compiled applications are in <binDir>; the scripts (fvpPlot, fvpEnsemble,
+# fvpEnsembleReduce, ...) in the source tree's bin/.
+scriptDir=$(cd "$(dirname "${BASH_SOURCE[0]}")/../../bin" && pwd)
+appDir=$binDir
+[[ $app != */* && ! -x $binDir/$app && -x $scriptDir/$app ]] && appDir=$scriptDir
+[[ $app != */* && -x $appDir/$app ]] || die "$caseName: '$app' is not a program in $binDir or $scriptDir"
 
 start=${EPOCHREALTIME/./}
-(cd "$work" && CI=1 timeout 15 "$binDir/$app" "${args[@]}") >"$meta/output" 2>&1
+(cd "$work" && CI=1 timeout 15 "$appDir/$app" "${args[@]}") >"$meta/output" 2>&1
 actualExit=$?
 elapsed=$(( (${EPOCHREALTIME/./} - start) / 10000 ))
 printf -v elapsed '%d.%02d' $((elapsed / 100)) $((elapsed % 100))
