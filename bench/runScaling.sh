@@ -10,6 +10,7 @@
 #
 #   bench/runScaling.sh                                   4 mm ... 0.085 mm (1e3 ... 1e6 particles)
 #   SPACINGS="0.004 0.002 0.001 0.0005" STEPS=20 REPEAT=5 THREADS=1 bench/runScaling.sh
+#   SOLVER=boomerAMG SPACINGS="0.004 0.002 0.001 0.0005" bench/runScaling.sh   the PPE by AMG
 #
 # Peak RSS is the whole process: libraries and start-up (some 20 MB) plus the solver's fields,
 # neighbour lists, matrices and the last-good-state copy. "bytes per particle" divides all of
@@ -22,6 +23,7 @@ SPACINGS=${SPACINGS:-"0.004 0.002 0.001 0.0005 0.00025 0.000125 0.000085"}
 STEPS=${STEPS:-10}
 REPEAT=${REPEAT:-5}
 THREADS=${THREADS:-1}
+SOLVER=${SOLVER:-iccg}
 . "$root/bench/fvpDamBreakCase.sh"
 work=$(mktemp -d /tmp/openfvp-scaling-XXXXXX)
 trap 'rm -rf "$work"' EXIT
@@ -29,7 +31,7 @@ trap 'rm -rf "$work"' EXIT
 results="$work/results.txt"
 for dl in $SPACINGS; do
     c="$work/case-$dl"
-    makeDamBreakCase "$c" "$dl" iccg "" jacobiCG "$STEPS"
+    makeDamBreakCase "$c" "$dl" "$SOLVER" "" jacobiCG "$STEPS"
     for r in $(seq "$REPEAT"); do
         rm -rf "$c"/0.* "$c/postProcessing"
         OMP_NUM_THREADS=$THREADS /usr/bin/time -f "%M" -o "$c/rss.$r" \
@@ -38,9 +40,9 @@ for dl in $SPACINGS; do
     done
 done
 
-/usr/bin/python3 - "$results" "$STEPS" "$THREADS" <<'PY'
+/usr/bin/python3 - "$results" "$STEPS" "$THREADS" "$SOLVER" <<'PY'
 import math, re, statistics, sys
-path, steps, threads = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+path, steps, threads, solver = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4]
 runs = {}
 for line in open(path):
     dl, log, rss = line.split()
@@ -74,6 +76,6 @@ xs = [math.log(r[1]) for r in rows]
 ys = [math.log(r[2]) for r in rows]
 mx, my = statistics.mean(xs), statistics.mean(ys)
 slope = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
-print(f"\nThreads: {threads}, {steps} steps per run. Least-squares exponent of time per step "
+print(f"\nPressure solver {solver}, threads: {threads}, {steps} steps per run. Least-squares exponent of time per step "
       f"over the whole range: N^{slope:.2f}.")
 PY
