@@ -4,3 +4,11 @@ add_test(NAME utilities.checkCaseGeometry
             ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(utilities.checkCaseGeometry PROPERTIES LABELS utilities TIMEOUT 120
     REQUIRED_FILES "$<TARGET_FILE:checkCase>;$<TARGET_FILE:fvpDictionary>;$<TARGET_FILE:particleGen>")
+# etc/RunFunctions and etc/CleanFunctions with a fake application (no solver run; a second), and
+# every tutorial's Allclean/Allrun using them.
+add_test(NAME utilities.runFunctions
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testRunFunctions.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(utilities.runFunctions PROPERTIES LABELS utilities TIMEOUT 60
+    ENVIRONMENT "PATH=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}:$ENV{PATH}"
+    REQUIRED_FILES "$<TARGET_FILE:fvpDictionary>")
+
