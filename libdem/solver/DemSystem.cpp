@@ -217,16 +217,12 @@ DemSystem::DemSystem(const ParameterValues& props, ParticleSet bodies, Timers* t
         domainMin_ = lo - Vector::Constant(extent);
         domainMax_ = hi + Vector::Constant(extent);
     }
-    for (std::size_t i = 0; i < n; ++i)
-        if (!(f_.position[i].array() >= domainMin_.array()).all() ||
-            !(f_.position[i].array() <= domainMax_.array()).all())
-            throw InputError(
-                fmt::format("body {} (bodyId {}) at ({:g}, {:g}) m starts outside the domain "
-                            "[{:g}, {:g}] x [{:g}, {:g}] m",
-                            i, f_.bodyId[i], f_.position[i].x(), f_.position[i].y(), domainMin_.x(),
-                            domainMax_.x(), domainMin_.y(), domainMax_.y()),
-                domain.source().location(),
-                "move the body inside, or widen domain: { min: ..., max: ... }");
+    domainLocation_ = domain.source().location();
+    // Under checkCase (an active InputErrorCollector) checkSetup lists every body outside.
+    if (!InputErrorCollector::active())
+        for (std::size_t i = 0; i < n; ++i)
+            if (outsideDomain(i))
+                throw outsideDomainError(i);
 
     if (timers_) {
         searchTimer_ = timers_->slot("dem.search");
@@ -261,6 +257,20 @@ void DemSystem::checkBodies(const ParticleSet& bodies) const {
                 fmt::format("bodies {} and {} have the same bodyId {}", it->second, i, id[i]),
                 where, "give every body a unique bodyId (contact history uses it)");
     }
+}
+
+bool DemSystem::outsideDomain(std::size_t i) const {
+    return !(f_.position[i].array() >= domainMin_.array()).all() ||
+           !(f_.position[i].array() <= domainMax_.array()).all();
+}
+
+InputError DemSystem::outsideDomainError(std::size_t i) const {
+    return InputError(fmt::format("body {} (bodyId {}) at ({:g}, {:g}) m starts outside the domain "
+                                  "[{:g}, {:g}] x [{:g}, {:g}] m",
+                                  i, f_.bodyId[i], f_.position[i].x(), f_.position[i].y(),
+                                  domainMin_.x(), domainMax_.x(), domainMin_.y(), domainMax_.y()),
+                      domainLocation_,
+                      "move the body inside, or widen domain: { min: ..., max: ... }");
 }
 
 void DemSystem::checkBodiesAgainstWalls(double t) const {

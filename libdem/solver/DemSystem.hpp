@@ -196,6 +196,8 @@ private:
     /// InputError for a body that a wall present at time t cuts through (its centre closer to
     /// the wall than half its radius).
     void checkBodiesAgainstWalls(double t) const;
+    bool outsideDomain(std::size_t i) const;            ///< body i outside [domainMin_, domainMax_]
+    InputError outsideDomainError(std::size_t i) const; ///< the error that says so
     void rebuild(double t);
     void mergeHistory(Candidates& fresh, const Candidates& old) const;
     double pairForces();
@@ -217,6 +219,7 @@ private:
     double skinFraction_;
     Label parallelThreshold_;
     Vector domainMin_, domainMax_;
+    InputLocation domainLocation_; ///< demProperties' domain block
     BodyMassModel massModel_;
     Timers* timers_; ///< borrowed, may be null
 

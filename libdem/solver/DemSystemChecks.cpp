@@ -45,6 +45,9 @@ void DemSystem::checkSetup(CaseProblems& problems, const std::string& stateFile,
                            "or reduce the perturbation amplitude"));
         return true;
     });
+    for (std::size_t i = 0; i < n; ++i)
+        if (outsideDomain(i))
+            problems.addToSeries("bodies outside the domain", outsideDomainError(i));
     for (const Wall& w : walls_) {
         if (!w.motion->present(t))
             continue;
