@@ -12,3 +12,8 @@ set_tests_properties(utilities.runFunctions PROPERTIES LABELS utilities TIMEOUT 
     ENVIRONMENT "PATH=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}:$ENV{PATH}"
     REQUIRED_FILES "$<TARGET_FILE:fvpDictionary>")
 
+
+# --help, -h and an unknown option of the scripts in bin/.
+add_test(NAME utilities.scriptHelp
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testScriptHelp.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(utilities.scriptHelp PROPERTIES LABELS utilities TIMEOUT 60)
