@@ -4,19 +4,25 @@ import re
 import numpy as np
 
 
-def read_dat(path):
-    """Return (names, units, data) with data[:, 0] the time."""
+def read_dat(path, complete_lines_only=False):
+    """Return (names, units, data) with data[:, 0] the time. complete_lines_only: leave out a
+    last line without its newline (a row the solver is writing: fvpPlot --live)."""
     header = None
     rows = []
     with open(path) as f:
-        for line in f:
+        for number, line in enumerate(f, 1):
+            if complete_lines_only and not line.endswith("\n"):
+                break
             if line.startswith("#"):
                 text = line[1:].strip()
                 if text.startswith("Time"):
                     header = text
                 continue
             if line.strip():
-                rows.append([float(x) for x in line.split()])
+                try:
+                    rows.append((number, [float(x) for x in line.split()]))
+                except ValueError:
+                    raise SystemExit(f"{path}:{number}: not a row of numbers: {line.strip()!r}")
     if header is None:
         raise SystemExit(f"{path}: no '# Time [s] ...' header line: not an OpenFVP .dat file")
     # Columns are separated by two or more spaces; a column is 'name [unit]' or 'name'.
@@ -26,7 +32,11 @@ def read_dat(path):
         m = re.match(r"^(.*?)\s*\[(.*)\]$", c)
         names.append(m.group(1) if m else c)
         units.append(m.group(2) if m else "")
-    data = np.array(rows, dtype=float).reshape(-1, len(names)) if rows else np.zeros((0, len(names)))
+    for number, row in rows:
+        if len(row) != len(names):
+            raise SystemExit(f"{path}:{number}: {len(row)} values, but the header names "
+                             f"{len(names)} columns")
+    data = np.array([r for _, r in rows], dtype=float).reshape(-1, len(names))
     return names, units, data
 
 

@@ -4,6 +4,7 @@ add_test(NAME utilities.checkCaseGeometry
             ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(utilities.checkCaseGeometry PROPERTIES LABELS utilities TIMEOUT 120
     REQUIRED_FILES "$<TARGET_FILE:checkCase>;$<TARGET_FILE:fvpDictionary>;$<TARGET_FILE:particleGen>")
+
 # etc/RunFunctions and etc/CleanFunctions with a fake application (no solver run; a second), and
 # every tutorial's Allclean/Allrun using them.
 add_test(NAME utilities.runFunctions
@@ -12,6 +13,14 @@ set_tests_properties(utilities.runFunctions PROPERTIES LABELS utilities TIMEOUT 
     ENVIRONMENT "PATH=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}:$ENV{PATH}"
     REQUIRED_FILES "$<TARGET_FILE:fvpDictionary>")
 
+# bin/fvpPlot on the series of a short demFlow run, and its --live mode on a file that appears
+# and is written while it runs (skipped without Debian's matplotlib).
+add_test(NAME utilities.fvpPlot
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testFvpPlot.sh ${PROJECT_SOURCE_DIR}
+            ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(utilities.fvpPlot PROPERTIES LABELS utilities TIMEOUT 120
+    SKIP_RETURN_CODE 77
+    REQUIRED_FILES "$<TARGET_FILE:particleGen>;$<TARGET_FILE:demFlow>")
 
 # --help, -h and an unknown option of the scripts in bin/.
 add_test(NAME utilities.scriptHelp
