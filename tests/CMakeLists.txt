@@ -28,3 +28,10 @@ add_test(NAME docs.referenceIsUpToDate
             -P ${CMAKE_CURRENT_SOURCE_DIR}/checkReference.cmake)
 set_tests_properties(docs.referenceIsUpToDate PROPERTIES LABELS docs)
 endif()
+
+# The defaults docs/userGuide.md shows in its blocks marked ```yaml defaults <dictionary> must be
+# the code's (every optional model not needed: only the sections those blocks use are read).
+add_test(NAME docs.userGuideDefaultsMatch
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkUserGuideDefaults.py $<TARGET_FILE:fvpInfo>
+            $<TARGET_FILE:fvpDictionary> ${PROJECT_SOURCE_DIR}/docs/userGuide.md)
+set_tests_properties(docs.userGuideDefaultsMatch PROPERTIES LABELS docs TIMEOUT 60)
