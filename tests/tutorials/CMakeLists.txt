@@ -77,3 +77,20 @@ openfvp_tutorial(fvpDem.damBreakCylinders fvpDem/damBreakCylinders layers6-dem T
     render/layers6-dem_body_0000.png render/layers6-nodem_body_0000.png
     layers6-dem/postProcessing/centroid/-1/centroid.dat
     layers6-dem/postProcessing/forces/-1/bodyForces.dat)
+
+# The plugin tutorial (docs/contactLawPlugin.md): its Allrun installs the build tree into the
+# copy (./openfvp), builds the waltonBraun contact law against that installation with
+# find_package(OpenFVP) and checks the law's restitution and contact time; the restart and
+# 2-thread runs load the plugin so built. The discs touch from step 102 to about step 367:
+# MIN_STEPS=600 repeats the whole run (600 steps, to its own endTime), so the 2-thread run
+# covers the collision and the restart stops at step 300, inside it: the law's contact state
+# (e_n) crosses the restart. (A repeat to an intermediate write time, 0.0003 with MIN_STEPS=300,
+# is not bitwise: a run that ends there shortens its last steps differently from one that only
+# writes there.) install.contactLawPlugin runs the same Allrun with only a fresh installation
+# on PATH.
+openfvp_tutorial(plugins.waltonBraunContact plugins/waltonBraunContact . TIMEOUT 300 ARGS
+    results.md log.checkCase log.demFlow plugin/build/libwaltonBraun.so
+    postProcessing/energy/0/kineticEnergy.dat postProcessing/overlap/0/overlapStats.dat)
+set_tests_properties(tutorial.plugins.waltonBraunContact.restart
+    tutorial.plugins.waltonBraunContact.threads PROPERTIES
+    ENVIRONMENT "MIN_STEPS=600;OMP_NUM_THREADS=1;${tutorial_path}")
