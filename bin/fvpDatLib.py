@@ -6,11 +6,28 @@ import sys
 import numpy as np
 
 
+# False while a caller reports InputErrors itself (fvpPlot --live: as skipped redraws).
+report_input_errors = True
+
+
+class InputError(SystemExit):
+    """Bad input: exit code 2, the text says what, where and how to fix."""
+
+    def __init__(self, text):
+        super().__init__(2)
+        self.text = text
+
+    def __str__(self):
+        return self.text
+
+
 def input_error(what, where, fix, app=None):
-    """Refuse bad input as the applications do: what, where, how to fix; exit code 2."""
+    """Refuse bad input as the applications do: what, where, how to fix on stderr; exit code 2."""
     app = app or os.path.basename(sys.argv[0])
-    sys.stderr.write(f"{app}: Input error: {what}\n  where: {where}\n  fix:   {fix}\n")
-    raise SystemExit(2)
+    text = f"{app}: Input error: {what}\n  where: {where}\n  fix:   {fix}"
+    if report_input_errors:
+        sys.stderr.write(text + "\n")
+    raise InputError(text)
 
 
 def require_files(paths, fix):

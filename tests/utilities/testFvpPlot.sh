@@ -102,7 +102,7 @@ checkPng "${energy%.dat}.png" "$work/two.png" || fail "the plots of the run's se
 if "$plot" "$energy" -c noSuchColumn -o "$work/bad.png" >"$work/out" 2>&1; then
     fail "an unknown column was accepted"
 fi
-grep -q "no column 'noSuchColumn'; columns: " "$work/out" || { cat "$work/out"; fail "the message for an unknown column"; }
+grep -q "no column 'noSuchColumn' in .*kineticEnergy.dat" "$work/out" && grep -q "fix: .*use one of the columns" "$work/out" || { cat "$work/out"; fail "the message for an unknown column"; }
 [ ! -e "$work/bad.png" ] || fail "a PNG was written for an unknown column"
 
 # -- (b) --live -------------------------------------------------------------------------------
