@@ -72,7 +72,9 @@ for path in logs:
     rates.append(float(re.search(r"\(([0-9.e+]+) particle-steps per second\)", text).group(1)))
     n = int(re.search(r"particles: (\d+)", text).group(1))
     prof = dict((m.group(1).strip(), float(m.group(2))) for m in
-                re.finditer(r"^(neighbours|assembly|pressure solve|viscous solve|solve|forces)\s+([0-9.]+)", text, re.M))
+                re.finditer(r"^(neighbours|assembly|pressure setup|pressure solve|viscous solve|solve|forces)\s+([0-9.]+)", text, re.M))
+    # The preconditioner's setup (its own timer since 2026-12-21) is part of the pressure solve.
+    prof["pressure solve"] = prof.get("pressure solve", 0.0) + prof.pop("pressure setup", 0.0)
     total = float(re.search(r"^total\s+([0-9.]+)", text, re.M).group(1))
     other = total - sum(prof.get(k, 0.0) for k in ("neighbours", "assembly", "pressure solve", "viscous solve"))
     splits.append([prof.get("neighbours", 0) / total, prof.get("assembly", 0) / total,

@@ -596,6 +596,9 @@ void FvpSystem::solvePressure(double dt, double t, long stepIndex, long correcto
         if (corrector > 0 && std::ranges::equal(unknowns, factoredUnknowns_)) {
             pressureSolver_->updateMatrix(A_);
         } else {
+            // Its own timer: the profile's call count says how often the preconditioner is
+            // built (once per step when the unknowns stay).
+            auto setup = timedScope(timers_, "pressure setup");
             pressureSolver_->setMatrix(A_);
             factoredUnknowns_.assign(unknowns.begin(), unknowns.end());
         }
