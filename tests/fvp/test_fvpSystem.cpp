@@ -660,14 +660,13 @@ TEST(FvpSystem, ANonFiniteVelocityIsANumericalErrorNamingTheParticleStepAndTime)
     } catch (const NumericalError& e) {
         EXPECT_EQ(e.step(), 7);
         EXPECT_EQ(e.time(), dt);
-        // The NaN spreads through the pressure solve: whichever check sees it first names the
-        // step and what failed (a particle, or the pressure system it made singular).
+        // The provisional positions of the first corrector show the NaN before any solve sees
+        // it: the error names that particle.
         const std::string m = e.paragraph();
-        EXPECT_TRUE(m.find("non-finite") != std::string::npos ||
-                    m.find("did not converge") != std::string::npos ||
-                    m.find("not positive definite") != std::string::npos ||
-                    m.find("not finite") != std::string::npos)
+        EXPECT_NE(m.find(fmt::format("particle {} has a non-finite position or velocity", victim)),
+                  std::string::npos)
             << m;
+        EXPECT_NE(m.find(fmt::format("fluid particle {}", victim)), std::string::npos) << m;
         EXPECT_NE(m.find("step 7, time"), std::string::npos) << m;
     }
 }
