@@ -31,13 +31,7 @@ grep -q "restitution" fvpInfo.txt
 grep -q "^PASS" results.md
 
 # -- 1 against 2 threads ----------------------------------------------------------------------
-timeDirs() { # the time directories of a case (numeric names holding state.fvp), by value
-    local d n
-    for d in "$1"/*/; do
-        n=$(basename "$d")
-        if [[ $n =~ ^-?[0-9.]+(e[-+]?[0-9]+)?$ && -f $d/state.fvp ]]; then echo "$n"; fi
-    done | sort -g
-}
+. "$source_dir/tests/support/timeDirs.sh" # timeDirs CASE
 first=$(timeDirs . | head -1) final=$(timeDirs . | tail -1)
 [ -n "$first" ] && [ "$first" != "$final" ] || { echo "contact-law plugin test: the run wrote no results"; exit 1; }
 # The run's inputs only (the plugin through a link: libs: is relative to the case).

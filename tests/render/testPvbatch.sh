@@ -41,13 +41,8 @@ case "$probe" in "probe 9.2."*" $site/vtkmodules/__init__.py True") ;;
     *) echo "testPvbatch: a bare pvbatch did not get ParaView's vtkmodules"; exit 1 ;; esac
 
 case=$work/tank
-mkdir -p "$case"
-cp -r "$root/tutorials/fvpDem/floatingCylinder/template/system" \
-      "$root/tutorials/fvpDem/floatingCylinder/template/constant" "$case/"
-for kv in RHO=500 YC=0.08 END=0.01; do
-    sed -i "s|@${kv%%=*}@|${kv#*=}|g" "$case"/system/*.yaml "$case"/constant/*.yaml
-done
-(cd "$case" && particleGen > log.particleGen 2>&1 && fvpToVTK > log.fvpToVTK 2>&1)
+. "$root/tests/render/tankSeries.sh"
+makeTankSeries "$case" "$root"
 
 # The three frames in one pvbatch (its start costs seconds), one scene after the other as a
 # render.py with several series does; through bin/fvpPvbatch, the user's launcher.

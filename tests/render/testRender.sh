@@ -13,13 +13,8 @@ export PATH="$root/bin:$PATH"
 fvpRender --check
 
 case=$work/tank
-mkdir -p "$case"
-cp -r "$root/tutorials/fvpDem/floatingCylinder/template/system" \
-      "$root/tutorials/fvpDem/floatingCylinder/template/constant" "$case/"
-for kv in RHO=500 YC=0.08 END=0.01; do
-    sed -i "s|@${kv%%=*}@|${kv#*=}|g" "$case"/system/*.yaml "$case"/constant/*.yaml
-done
-(cd "$case" && particleGen > log.particleGen 2>&1 && fvpToVTK > log.fvpToVTK 2>&1)
+. "$root/tests/render/tankSeries.sh"
+makeTankSeries "$case" "$root"
 
 pvd=$case/VTK/tank.pvd
 out=$work/frames

@@ -27,13 +27,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 
-timeDirs() { # the time directories of a case (numeric names holding state.fvp), by value
-    local d n
-    for d in "$1"/*/; do
-        n=$(basename "$d")
-        if [[ $n =~ ^-?[0-9.]+(e[-+]?[0-9]+)?$ && -f $d/state.fvp ]]; then echo "$n"; fi
-    done | sort -g
-}
+. "$root/tests/support/timeDirs.sh" # timeDirs CASE
 timeIndex() { sed -n 's/^index: *//p' "$1/time.yaml" 2>/dev/null || echo 0; }
 
 # -- the restart and thread checks of one run of a kept copy ---------------------------------
