@@ -26,3 +26,11 @@ set_tests_properties(utilities.fvpPlot PROPERTIES LABELS utilities TIMEOUT 120
 add_test(NAME utilities.scriptHelp
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testScriptHelp.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(utilities.scriptHelp PROPERTIES LABELS utilities TIMEOUT 60)
+
+# bin/fvpEnsemble: a valid two-member ensemble succeeds; one whose members all fail exits 1 and
+# names them.
+add_test(NAME utilities.ensembleFailure
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testEnsembleFailure.sh ${PROJECT_SOURCE_DIR}
+            ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(utilities.ensembleFailure PROPERTIES LABELS utilities TIMEOUT 120
+    REQUIRED_FILES "$<TARGET_FILE:particleGen>;$<TARGET_FILE:demFlow>;$<TARGET_FILE:fvpDictionary>")
