@@ -63,7 +63,7 @@ if [[ ${1:-} == --restart || ${1:-} == --threads ]]; then
     done
     start=$SECONDS
     cd "$work/case"
-    sed -i "s/^endTime:.*/endTime: $final/" system/controlDict.yaml
+    fvpDictionary system/controlDict.yaml endTime --set "$final" >/dev/null
     if [ "$mode" = restart ]; then
         half=$(( steps / 2 > 0 ? steps / 2 : 1 ))
         OMP_NUM_THREADS=1 "$solver" --max-steps "$half" >log.first 2>&1 ||
@@ -148,7 +148,7 @@ else
         set -euo pipefail
         . "$1/etc/RunFunctions"
         if [ -n "${END_TIME:-}" ]; then
-            sed -i "s/^endTime: .*/endTime: $END_TIME/" system/controlDict.yaml
+            fvpDictionary system/controlDict.yaml endTime --set "$END_TIME" >/dev/null
         fi
         runApplication particleGen
         runApplication "$(getApplication)"' runTutorial "$work"
