@@ -6,3 +6,5 @@ foreach(src ${bench_sources})
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE OpenFVP::coupling benchmark::benchmark openfvp_warnings)
 endforeach()
+# The linear-solver benchmark builds its matrices with the header of the solver tests.
+target_include_directories(benchLinearSolvers PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

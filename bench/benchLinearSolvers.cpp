@@ -23,6 +23,8 @@
 #include "libfvp/linear/LinearSolver.hpp"
 #include "libfvp/registerFvpModels.hpp"
 
+#include "TestMatrices.hpp" // tests/support: the Poisson matrix of the solver tests
+
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
@@ -38,30 +40,6 @@ namespace {
 
 using fvp::DenseVector;
 using fvp::SparseMatrix;
-
-/// 5-point Poisson matrix on nx x ny interior nodes, Dirichlet rows eliminated, full storage.
-SparseMatrix poisson(int nx, int ny) {
-    std::vector<Eigen::Triplet<double>> t;
-    t.reserve(static_cast<std::size_t>(5 * nx * ny));
-    const auto id = [nx](int ix, int iy) { return ix + nx * iy; };
-    for (int iy = 0; iy < ny; ++iy)
-        for (int ix = 0; ix < nx; ++ix) {
-            const int k = id(ix, iy);
-            t.emplace_back(k, k, 4.0);
-            if (ix > 0)
-                t.emplace_back(k, id(ix - 1, iy), -1.0);
-            if (ix + 1 < nx)
-                t.emplace_back(k, id(ix + 1, iy), -1.0);
-            if (iy > 0)
-                t.emplace_back(k, id(ix, iy - 1), -1.0);
-            if (iy + 1 < ny)
-                t.emplace_back(k, id(ix, iy + 1), -1.0);
-        }
-    SparseMatrix A(nx * ny, nx * ny);
-    A.setFromTriplets(t.begin(), t.end());
-    A.makeCompressed();
-    return A;
-}
 
 /// The grid of N unknowns.
 std::pair<int, int> grid(long n) {
@@ -80,7 +58,7 @@ const Problem& problem(long n) {
     if (!slot) {
         slot = std::make_unique<Problem>();
         const auto [nx, ny] = grid(n);
-        slot->A = poisson(nx, ny);
+        slot->A = fvp::test::poisson(nx, ny);
         DenseVector x(slot->A.rows());
         for (Eigen::Index i = 0; i < x.size(); ++i)
             x[i] = 1.0 + 0.5 * std::sin(0.01 * static_cast<double>(i));

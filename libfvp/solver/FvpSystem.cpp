@@ -589,19 +589,20 @@ void FvpSystem::solvePressure(double dt, double t, long stepIndex, long correcto
     report_.unknowns = pressureMap_.size();
     LinearSolveReport r;
     {
-        auto scope = timedScope(timers_, "pressure solve");
-        // Correctors after the first may keep the solver's preconditioner (iccg reuseFactor)
-        // when the unknowns are those it was built for.
+        // The preconditioner, apart from the iterations: correctors after the first may keep
+        // the one built for their step (iccg reuseFactor, boomerAMG reuseHierarchy) when the
+        // unknowns are those it was built for.
+        auto scope = timedScope(timers_, "pressure setup");
         const auto unknowns = pressureMap_.particles();
         if (corrector > 0 && std::ranges::equal(unknowns, factoredUnknowns_)) {
             pressureSolver_->updateMatrix(A_);
         } else {
-            // Its own timer: the profile's call count says how often the preconditioner is
-            // built (once per step when the unknowns stay).
-            auto setup = timedScope(timers_, "pressure setup");
             pressureSolver_->setMatrix(A_);
             factoredUnknowns_.assign(unknowns.begin(), unknowns.end());
         }
+    }
+    {
+        auto scope = timedScope(timers_, "pressure solve");
         r = pressureSolver_->solve(b_, x_);
     }
     report_.pressureIterations.push_back(r.iterations);

@@ -13,6 +13,7 @@
 #include "libfvp/linear/LinearSolver.hpp"
 #include "libfvp/registerFvpModels.hpp"
 
+#include "PressureSolver.hpp"
 #include "TestMatrices.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -35,6 +36,10 @@
 #include <vector>
 
 using namespace fvp;
+using test::bitwiseEqual;
+using test::knownSolution;
+using test::poisson;
+using test::trueResidual;
 
 namespace {
 
@@ -56,39 +61,10 @@ bool isIterative(const std::string& name) {
 /// maxIterations <= 0 keeps the default (and is not written for a direct solver).
 std::unique_ptr<LinearSolver> makeSolver(const std::string& name, double tolerance = 1.0e-9,
                                          long maxIterations = 0) {
-    registerFvpModels();
-    ParameterSchema s("fvpSolution");
-    s.model("pressure", "fvpLinearSolver").required().doc("pressure solver");
     std::string coeffs = fmt::format("tolerance: {:.17g}", tolerance);
     if (maxIterations > 0 && isIterative(name))
         coeffs += fmt::format(", maxIterations: {}", maxIterations);
-    const std::string yaml = fmt::format("pressure: {{type: {0}, {0}: {{{1}}}}}\n", name, coeffs);
-    const ParameterValues p = s.read(Dictionary::fromString(yaml, "fvpSolution.yaml"));
-    return LinearSolverFactory::instance().create(p.model("pressure"));
-}
-
-/// 5-point Poisson matrix on nx x ny interior nodes (Dirichlet rows eliminated), full storage;
-/// `diagonal` replaces the 4 of the diagonal.
-SparseMatrix poisson(int nx, int ny, double diagonal = 4.0) {
-    std::vector<Eigen::Triplet<double>> t;
-    const auto id = [nx](int ix, int iy) { return ix + nx * iy; };
-    for (int iy = 0; iy < ny; ++iy)
-        for (int ix = 0; ix < nx; ++ix) {
-            const int k = id(ix, iy);
-            t.emplace_back(k, k, diagonal);
-            if (ix > 0)
-                t.emplace_back(k, id(ix - 1, iy), -1.0);
-            if (ix + 1 < nx)
-                t.emplace_back(k, id(ix + 1, iy), -1.0);
-            if (iy > 0)
-                t.emplace_back(k, id(ix, iy - 1), -1.0);
-            if (iy + 1 < ny)
-                t.emplace_back(k, id(ix, iy + 1), -1.0);
-        }
-    SparseMatrix A(nx * ny, nx * ny);
-    A.setFromTriplets(t.begin(), t.end());
-    A.makeCompressed();
-    return A;
+    return test::pressureSolver(name, coeffs);
 }
 
 /// Condition number lambda_max / lambda_min of poisson(nx, ny).
@@ -98,25 +74,6 @@ double poissonCondition(int nx, int ny) {
         return 4.0 - 2.0 * std::cos(i * pi / (nx + 1)) - 2.0 * std::cos(j * pi / (ny + 1));
     };
     return lambda(nx, ny) / lambda(1, 1);
-}
-
-DenseVector knownSolution(Eigen::Index n, std::uint64_t seed = 11) {
-    std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    DenseVector x(n);
-    for (Eigen::Index i = 0; i < n; ++i)
-        x[i] = 2.0 + u(rng);
-    return x;
-}
-
-double trueResidual(const SparseMatrix& A, const DenseVector& b, const DenseVector& x) {
-    return (b - A * x).norm() / b.norm();
-}
-
-bool bitwiseEqual(const DenseVector& a, const DenseVector& b) {
-    return a.size() == b.size() &&
-           std::memcmp(a.data(), b.data(), static_cast<std::size_t>(a.size()) * sizeof(double)) ==
-               0;
 }
 
 // -- properties of every registered solver
@@ -408,12 +365,18 @@ INSTANTIATE_TEST_SUITE_P(EveryRegisteredSolver, FvpLinearSolverPoisson,
 // -- ICCG: the IC(0) factor and the Manteuffel shift
 // ------------------------------------------------
 
-std::unique_ptr<linearSolvers::Iccg> makeIccg(double tolerance = 1.0e-9) {
-    auto s = makeSolver("iccg", tolerance);
-    auto* raw = dynamic_cast<linearSolvers::Iccg*>(s.get());
+/// iccg with the coefficients `coeffs` (a YAML flow map's content), as a case builds it.
+std::unique_ptr<linearSolvers::Iccg> makeIccgWith(const std::string& coeffs) {
+    auto solver = test::pressureSolver("iccg", coeffs);
+    auto* raw = dynamic_cast<linearSolvers::Iccg*>(solver.get());
     EXPECT_NE(raw, nullptr);
-    s.release();
+    solver.release();
     return std::unique_ptr<linearSolvers::Iccg>(raw);
+}
+
+/// iccg with the given tolerance, the other parameters at their defaults.
+std::unique_ptr<linearSolvers::Iccg> makeIccg(double tolerance = 1.0e-9) {
+    return makeIccgWith(fmt::format("tolerance: {:.17g}", tolerance));
 }
 
 /// An SPD M-matrix with an irregular pattern: the 9-point stencil on a grid with random pair
@@ -501,23 +464,9 @@ TEST(FvpIccg, ConvergesFasterThanJacobiOnThePoissonProblem) {
     EXPECT_LT(2 * itIccg, itJacobi) << "iccg " << itIccg << ", jacobiCG " << itJacobi;
 }
 
-/// iccg with the coefficients `coeffs` (YAML flow map), from a model block as a case writes it.
-std::unique_ptr<linearSolvers::Iccg> makeIccgWith(const std::string& coeffs) {
-    registerFvpModels();
-    ParameterSchema s("fvpSolution");
-    s.model("pressure", "fvpLinearSolver").required().doc("pressure solver");
-    const std::string yaml = fmt::format("pressure: {{type: iccg, iccg: {}}}\n", coeffs);
-    const ParameterValues p = s.read(Dictionary::fromString(yaml, "fvpSolution.yaml"));
-    auto solver = LinearSolverFactory::instance().create(p.model("pressure"));
-    auto* raw = dynamic_cast<linearSolvers::Iccg*>(solver.get());
-    EXPECT_NE(raw, nullptr);
-    solver.release();
-    return std::unique_ptr<linearSolvers::Iccg>(raw);
-}
-
 /// iccg with `blocks` diagonal blocks.
 std::unique_ptr<linearSolvers::Iccg> makeBlockIccg(long blocks, double tolerance = 1.0e-9) {
-    return makeIccgWith(fmt::format("{{tolerance: {:.17g}, blocks: {}}}", tolerance, blocks));
+    return makeIccgWith(fmt::format("tolerance: {:.17g}, blocks: {}", tolerance, blocks));
 }
 
 TEST(FvpIccg, BlockFactorIsTheIc0OfEachDiagonalBlock) {
@@ -595,7 +544,7 @@ TEST(FvpIccg, BlocksSolveTheSameSystemForAnyThreadCount) {
 
 /// iccg with the given reuseFactor.
 std::unique_ptr<linearSolvers::Iccg> makeReuseIccg(bool reuse) {
-    return makeIccgWith(fmt::format("{{reuseFactor: {}}}", reuse));
+    return makeIccgWith(fmt::format("reuseFactor: {}", reuse));
 }
 
 TEST(FvpIccg, ReuseFactorKeepsTheFactorOverUpdatesOfTheSameSize) {

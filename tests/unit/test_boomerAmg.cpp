@@ -26,6 +26,7 @@
 #include "libfvp/solver/FvpSettings.hpp"
 #include "libfvp/solver/FvpSystem.hpp"
 
+#include "PressureSolver.hpp"
 #include "TestMatrices.hpp"
 
 #include <Eigen/SparseCholesky>
@@ -49,6 +50,10 @@
 #include <unistd.h>
 
 using namespace fvp;
+using test::bitwiseEqual;
+using test::knownSolution;
+using test::poisson;
+using test::trueResidual;
 
 namespace {
 
@@ -63,42 +68,11 @@ bool haveBoomerAmg() {
     if (!haveBoomerAmg())                                                                          \
     GTEST_SKIP() << "built without hypre: no boomerAMG solver"
 
-/// The schema of system/fvpSolution.yaml's pressure entry, as a case reads it.
-ParameterValues readPressure(const std::string& yaml) {
-    registerFvpModels();
-    ParameterSchema s("fvpSolution");
-    s.model("pressure", "fvpLinearSolver").required().doc("pressure solver");
-    return s.read(Dictionary::fromString(yaml, "fvpSolution.yaml"));
-}
+using test::readPressure;
 
 /// The solver `type` with the coefficients `coeffs` (a YAML flow map's content).
 std::unique_ptr<LinearSolver> makeSolver(const std::string& type, const std::string& coeffs = "") {
-    const ParameterValues p =
-        readPressure(fmt::format("pressure: {{type: {0}, {0}: {{{1}}}}}\n", type, coeffs));
-    return LinearSolverFactory::instance().create(p.model("pressure"));
-}
-
-/// 5-point Poisson matrix on nx x ny interior nodes (Dirichlet rows eliminated), full storage.
-SparseMatrix poisson(int nx, int ny) {
-    std::vector<Eigen::Triplet<double>> t;
-    const auto id = [nx](int ix, int iy) { return ix + nx * iy; };
-    for (int iy = 0; iy < ny; ++iy)
-        for (int ix = 0; ix < nx; ++ix) {
-            const int k = id(ix, iy);
-            t.emplace_back(k, k, 4.0);
-            if (ix > 0)
-                t.emplace_back(k, id(ix - 1, iy), -1.0);
-            if (ix + 1 < nx)
-                t.emplace_back(k, id(ix + 1, iy), -1.0);
-            if (iy > 0)
-                t.emplace_back(k, id(ix, iy - 1), -1.0);
-            if (iy + 1 < ny)
-                t.emplace_back(k, id(ix, iy + 1), -1.0);
-        }
-    SparseMatrix A(nx * ny, nx * ny);
-    A.setFromTriplets(t.begin(), t.end());
-    A.makeCompressed();
-    return A;
+    return test::pressureSolver(type, coeffs);
 }
 
 /// A PPE-like matrix (METHOD §4.1): nx x ny particles on a unit lattice jittered by 0.2, every
@@ -145,25 +119,6 @@ SparseMatrix ppeLike(int nx, int ny, std::uint64_t seed = 3) {
     A.setFromTriplets(t.begin(), t.end());
     A.makeCompressed();
     return A;
-}
-
-DenseVector knownSolution(Eigen::Index n, std::uint64_t seed = 11) {
-    std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    DenseVector x(n);
-    for (Eigen::Index i = 0; i < n; ++i)
-        x[i] = 2.0 + u(rng);
-    return x;
-}
-
-double trueResidual(const SparseMatrix& A, const DenseVector& b, const DenseVector& x) {
-    return (b - A * x).norm() / b.norm();
-}
-
-bool bitwiseEqual(const DenseVector& a, const DenseVector& b) {
-    return a.size() == b.size() &&
-           std::memcmp(a.data(), b.data(), static_cast<std::size_t>(a.size()) * sizeof(double)) ==
-               0;
 }
 
 /// Iterations of `solver` on A x = A x* from zero.
