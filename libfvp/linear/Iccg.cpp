@@ -197,12 +197,21 @@ void Iccg::Ic0::substitute(const DenseVector& r, DenseVector& z, std::size_t fir
     const double* inv = s_.invDiag_.data();
     double* y = z.data();
     // L y = r (rows in ascending order; a block's rows reference only its own columns).
+    // Four partial sums per row, as in linear::multiply: the latest y (the row's last columns)
+    // then waits for the previous row only at the end of the row.
     for (std::size_t i = first; i < last; ++i) {
-        double s = r[static_cast<Eigen::Index>(i)];
+        double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+        auto e = static_cast<std::size_t>(rs[i]);
         const auto end = static_cast<std::size_t>(rs[i + 1]) - 1;
-        for (auto e = static_cast<std::size_t>(rs[i]); e < end; ++e)
-            s -= val[e] * y[col[e]];
-        y[i] = s * inv[i];
+        for (; e + 4 <= end; e += 4) {
+            s0 += val[e] * y[col[e]];
+            s1 += val[e + 1] * y[col[e + 1]];
+            s2 += val[e + 2] * y[col[e + 2]];
+            s3 += val[e + 3] * y[col[e + 3]];
+        }
+        for (; e < end; ++e)
+            s0 += val[e] * y[col[e]];
+        y[i] = (r[static_cast<Eigen::Index>(i)] - ((s0 + s1) + (s2 + s3))) * inv[i];
     }
     // L^T z = y, in place (rows in descending order, column-oriented on L^T).
     for (std::size_t i = last; i-- > first;) {

@@ -170,10 +170,20 @@ void multiply(const SparseMatrix& A, const DenseVector& x, DenseVector& y) {
     const bool fvpParallel = useThreads(static_cast<long>(n));
     FVP_OMP_PARALLEL_FOR
     for (Eigen::Index i = 0; i < n; ++i) {
-        double s = 0.0;
-        for (auto p = outer[i]; p < outer[i + 1]; ++p)
-            s += v[p] * in[inner[p]];
-        out[i] = s;
+        // Four partial sums: one chain of dependent additions per row would make the product
+        // wait on the adder's latency (a row has a few dozen entries).
+        double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+        auto p = outer[i];
+        const auto end = outer[i + 1];
+        for (; p + 4 <= end; p += 4) {
+            s0 += v[p] * in[inner[p]];
+            s1 += v[p + 1] * in[inner[p + 1]];
+            s2 += v[p + 2] * in[inner[p + 2]];
+            s3 += v[p + 3] * in[inner[p + 3]];
+        }
+        for (; p < end; ++p)
+            s0 += v[p] * in[inner[p]];
+        out[i] = (s0 + s1) + (s2 + s3);
     }
 }
 

@@ -31,16 +31,19 @@ struct Lists {
     std::span<const double> distances;
     std::span<const Vector> separations;
     std::span<const double> weights;
+    std::span<const double> inverseDistances; ///< empty: divide here
 
     explicit Lists(const Stencil& s)
         : offsets(s.neighbours().offsets()), indices(s.neighbours().indices()),
           distances(s.neighbours().distances()), separations(s.neighbours().separations()),
-          weights(s.weights()) {}
+          weights(s.weights()), inverseDistances(s.inverseDistances()) {}
 
     std::size_t begin(Label i) const { return at(offsets[at(i)]); }
     std::size_t end(Label i) const { return at(offsets[at(i) + 1]); }
     PairGeometry geometry(std::size_t k, const OperatorCoefficients& c) const {
-        return pairGeometry(separations[k], distances[k], weights[k], c);
+        return pairGeometry(
+            separations[k], distances[k], weights[k],
+            inverseDistances.empty() ? inverseDistance(distances[k], c) : inverseDistances[k], c);
     }
 };
 
@@ -61,8 +64,9 @@ Sum viscousSum(WallSlip slip) {
 }
 
 /// The gradient of every form, with a per-pair factor (1 for a plain gradient, the density
-/// weight for the pressure acceleration) and an overall sign. One instantiation per form keeps
-/// the pair loop free of the form switch.
+/// weight for the pressure acceleration; factor(i) gives row i's factor as a function of j,
+/// so that what depends on i alone is computed once per row) and an overall sign. One instantiation
+/// per form keeps the pair loop free of the form switch.
 template <GradientForm Form, class PairFactor>
 Label gradientLoop(const Stencil& s, const OperatorCoefficients& c, std::span<const double> phi,
                    const PairFactor& factor, double sign, std::span<Vector> out) {
@@ -78,6 +82,7 @@ Label gradientLoop(const Stencil& s, const OperatorCoefficients& c, std::span<co
             continue;
         }
         const double phiI = phi[at(i)];
+        const auto rowFactor = factor(i);
         double ref = phiI;
         if constexpr (Form == GradientForm::Pmin) {
             // p^_i = min(p_i, min_j p_j) over the neighbours of the same sum (dummy excluded).
@@ -94,7 +99,7 @@ Label gradientLoop(const Stencil& s, const OperatorCoefficients& c, std::span<co
             if (!in(j))
                 continue;
             const PairGeometry g = l.geometry(k, c);
-            const double f = factor(i, j);
+            const double f = rowFactor(j);
             if constexpr (Form == GradientForm::PaperLiteral) {
                 sum += f * pair::gradientLiteral(g, phiI, phi[at(j)], c.radius);
             } else {
@@ -148,27 +153,72 @@ GradientStats dispatchGradient(const Stencil& s, const OperatorCoefficients& c, 
 } // namespace
 
 Stencil::Stencil(const NeighbourList& neighbours, std::span<const double> weights,
-                 std::span<const std::int32_t> types)
-    : neighbours_(&neighbours), weights_(weights), types_(types) {
+                 std::span<const std::int32_t> types, std::span<const double> inverseDistances)
+    : neighbours_(&neighbours), weights_(weights), types_(types),
+      inverseDistances_(inverseDistances) {
     FVP_CHECK(neighbours.hasDistances() && neighbours.hasSeparations(),
               InternalError("FVP operators need a neighbour list built with distances and "
                             "separations"));
     checkSize(weights, neighbours.totalPairs(), "the pair-weight array");
     if (!types.empty())
         checkSize(types, neighbours.size(), "the particle-type array");
+    if (!inverseDistances.empty())
+        checkSize(inverseDistances, neighbours.totalPairs(), "the inverse-distance array");
 }
 
 namespace ops {
 
 void pairWeights(const Kernel& kernel, const NeighbourList& neighbours, std::span<double> w) {
+    std::vector<Label> cursor;
+    pairWeights(kernel, neighbours, w, cursor);
+}
+
+void pairWeights(const Kernel& kernel, const NeighbourList& neighbours, std::span<double> w,
+                 std::vector<Label>& cursor) {
     FVP_CHECK(neighbours.hasDistances(),
               InternalError("pair weights need a neighbour list built with distances"));
     checkSize(w, neighbours.totalPairs(), "the pair-weight array");
     const std::span<const double> r = neighbours.distances();
+    const std::span<const Label> offsets = neighbours.offsets();
+    const std::span<const Label> indices = neighbours.indices();
+    const Label np = neighbours.size();
+    // The kernel (an asin per pair for fvpAsin) is the costly part: it is evaluated once per
+    // unordered pair, on i -> j with j > i, and copied to j -> i. Both directions hold the same
+    // distance bitwise (the neighbour list squares the components of x_j - x_i, or of its
+    // periodic image), so the copy is the value the kernel would give.
+#pragma omp parallel for schedule(static) if (useThreads(np))
+    for (Label i = 0; i < np; ++i)
+        for (std::size_t k = at(offsets[at(i)]); k < at(offsets[at(i) + 1]); ++k)
+            if (indices[k] > i)
+                w[k] = kernel.weight(r[k]);
+    // Rows list their neighbours in ascending order, so the reverse pairs j -> i (j > i) are
+    // met in the order of their rows' entries when i ascends: one cursor per row finds them
+    // without a search. A row's entries below its cursor were copied; the rest of its lower
+    // entries (a pair whose reverse is missing, in a list that is not symmetric) are evaluated.
+    cursor.assign(offsets.begin(), offsets.end() - 1);
+    for (Label i = 0; i < np; ++i)
+        for (std::size_t k = at(offsets[at(i)]); k < at(offsets[at(i) + 1]); ++k) {
+            const Label j = indices[k];
+            if (j <= i)
+                continue;
+            Label& c = cursor[at(j)];
+            if (c < offsets[at(j) + 1] && indices[at(c)] == i)
+                w[at(c++)] = w[k];
+        }
+#pragma omp parallel for schedule(static) if (useThreads(np))
+    for (Label i = 0; i < np; ++i)
+        for (std::size_t k = at(cursor[at(i)]); k < at(offsets[at(i) + 1]) && indices[k] <= i; ++k)
+            w[k] = kernel.weight(r[k]);
+}
+
+void inverseDistances(const NeighbourList& neighbours, const OperatorCoefficients& c,
+                      std::span<double> invR) {
+    checkSize(invR, neighbours.totalPairs(), "the inverse-distance array");
+    const std::span<const double> r = neighbours.distances();
     const auto pairs = static_cast<Label>(r.size());
 #pragma omp parallel for schedule(static) if (useThreads(pairs / 40))
     for (Label k = 0; k < pairs; ++k)
-        w[at(k)] = kernel.weight(r[at(k)]);
+        invR[at(k)] = inverseDistance(r[at(k)], c);
 }
 
 void numberDensity(const Stencil& s, std::span<double> n) {
@@ -191,7 +241,7 @@ GradientStats gradient(const Stencil& s, const OperatorCoefficients& c, Gradient
                        std::span<const double> phi, std::span<Vector> grad) {
     checkSize(phi, s.size(), "the field");
     checkSize(grad, s.size(), "the gradient array");
-    const auto one = [](Label, Label) { return 1.0; };
+    const auto one = [](Label) { return [](Label) { return 1.0; }; };
     return dispatchGradient(s, c, form, phi, one, 1.0, grad);
 }
 
@@ -203,12 +253,16 @@ GradientStats pressureAcceleration(const Stencil& s, const OperatorCoefficients&
     checkSize(rho, s.size(), "the density array");
     checkSize(a, s.size(), "the acceleration array");
     if (density == GradientDensity::Pair) {
-        const auto pairRho = [rho](Label i, Label j) {
-            return pair::densityWeight(rho[at(i)], rho[at(j)]);
+        const auto pairRho = [rho](Label i) {
+            return [rho, mean = pair::RowDensityWeight(rho[at(i)])](Label j) {
+                return mean(rho[at(j)]);
+            };
         };
         return dispatchGradient(s, c, form, p, pairRho, -1.0, a);
     }
-    const auto ownRho = [rho](Label i, Label) { return 1.0 / rho[at(i)]; };
+    const auto ownRho = [rho](Label i) {
+        return [inverse = 1.0 / rho[at(i)]](Label) { return inverse; };
+    };
     return dispatchGradient(s, c, form, p, ownRho, -1.0, a);
 }
 
@@ -266,10 +320,12 @@ void ppeCoefficients(const Stencil& s, const OperatorCoefficients& c, std::span<
 #pragma omp parallel for schedule(static) if (useThreads(n))
     for (Label i = 0; i < n; ++i) {
         const bool inI = in(i);
+        const pair::RowDensityWeight densityWeight(rho[at(i)]);
         for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
             const Label j = l.indices[k];
-            a[k] = inI && in(j) ? pair::ppeCoefficient(c, l.geometry(k, c), rho[at(i)], rho[at(j)])
-                                : 0.0;
+            a[k] = inI && in(j)
+                       ? pair::ppeCoefficientOf(c, l.geometry(k, c), densityWeight(rho[at(j)]))
+                       : 0.0;
         }
     }
 }
@@ -308,11 +364,11 @@ void viscousCoefficients(const Stencil& s, const OperatorCoefficients& c, WallSl
 #pragma omp parallel for schedule(static) if (useThreads(n))
     for (Label i = 0; i < n; ++i) {
         const bool inI = in(i);
+        const pair::RowHarmonicMean muIJ(mu[at(i)]);
         for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
             const Label j = l.indices[k];
-            cij[k] = inI && in(j)
-                         ? pair::viscousCoefficient(c, l.geometry(k, c), mu[at(i)], mu[at(j)])
-                         : 0.0;
+            cij[k] = inI && in(j) ? pair::viscousCoefficientOf(c, l.geometry(k, c), muIJ(mu[at(j)]))
+                                  : 0.0;
         }
     }
 }
@@ -331,13 +387,34 @@ void viscousTerm(const Stencil& s, const OperatorCoefficients& c, WallSlip slip,
         Vector sum = Vector::Zero();
         if (in(i)) {
             const Vector& uI = u[at(i)];
+            const pair::RowHarmonicMean muIJ(mu[at(i)]);
             for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
                 const Label j = l.indices[k];
                 if (in(j))
-                    sum += pair::viscousCoefficient(c, l.geometry(k, c), mu[at(i)], mu[at(j)]) *
+                    sum += pair::viscousCoefficientOf(c, l.geometry(k, c), muIJ(mu[at(j)])) *
                            (u[at(j)] - uI);
             }
         }
+        out[at(i)] = sum;
+    }
+}
+
+void viscousTerm(const Stencil& s, std::span<const double> cij, std::span<const Vector> u,
+                 std::span<Vector> out) {
+    const Label n = s.size();
+    checkSize(cij, s.neighbours().totalPairs(), "the viscous coefficient array");
+    checkSize(u, n, "the velocity array");
+    checkSize(out, n, "the viscous-term array");
+    const Lists l(s);
+#pragma omp parallel for schedule(static) if (useThreads(n))
+    for (Label i = 0; i < n; ++i) {
+        Vector sum = Vector::Zero();
+        const Vector& uI = u[at(i)];
+        // c_ij = 0 outside the viscous sum: skipping those pairs is what the other overload's
+        // membership test does.
+        for (std::size_t k = l.begin(i); k < l.end(i); ++k)
+            if (cij[k] != 0.0)
+                sum += cij[k] * (u[at(l.indices[k])] - uI);
         out[at(i)] = sum;
     }
 }

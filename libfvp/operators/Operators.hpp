@@ -43,6 +43,7 @@
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 namespace fvp {
 
@@ -54,14 +55,17 @@ class Kernel;
 class Stencil {
 public:
     /// `weights` aligned with neighbours.indices(); `types` holds ParticleType codes, one per
-    /// particle, or is empty (every particle fluid). Throws InternalError on size mismatches
-    /// or a list built without distances or separations.
+    /// particle, or is empty (every particle fluid); `inverseDistances` the pairs' 1/r as
+    /// ops::inverseDistances gives them, or empty (the loops divide). Throws InternalError on
+    /// size mismatches or a list built without distances or separations.
     Stencil(const NeighbourList& neighbours, std::span<const double> weights,
-            std::span<const std::int32_t> types = {});
+            std::span<const std::int32_t> types = {},
+            std::span<const double> inverseDistances = {});
 
     const NeighbourList& neighbours() const { return *neighbours_; }
     std::span<const double> weights() const { return weights_; }
     std::span<const std::int32_t> types() const { return types_; }
+    std::span<const double> inverseDistances() const { return inverseDistances_; }
     Label size() const { return neighbours_->size(); }
 
     /// True when particle i enters the sum s.
@@ -71,9 +75,10 @@ public:
     }
 
 private:
-    const NeighbourList* neighbours_;     ///< borrowed
-    std::span<const double> weights_;     ///< borrowed, 1
-    std::span<const std::int32_t> types_; ///< borrowed
+    const NeighbourList* neighbours_;          ///< borrowed
+    std::span<const double> weights_;          ///< borrowed, 1
+    std::span<const std::int32_t> types_;      ///< borrowed
+    std::span<const double> inverseDistances_; ///< borrowed, 1/m (empty: not cached)
 };
 
 /// What a gradient loop did besides its result.
@@ -88,6 +93,14 @@ namespace ops {
 /// w_ij = kernel.weight(r_ij) for every stored pair of `neighbours` (built with distances).
 /// `w` has neighbours.totalPairs() entries.
 void pairWeights(const Kernel& kernel, const NeighbourList& neighbours, std::span<double> w);
+/// The same with the caller's scratch space (one Label per particle; its capacity is reused).
+void pairWeights(const Kernel& kernel, const NeighbourList& neighbours, std::span<double> w,
+                 std::vector<Label>& cursor);
+
+/// 1/r_ij of every stored pair, 0 for a coincident one (pair::inverseDistance with the
+/// threshold of `c`): the division the operator loops would do, once per neighbour list.
+void inverseDistances(const NeighbourList& neighbours, const OperatorCoefficients& c,
+                      std::span<double> invR);
 
 /// Number density n_i = sum_j w_ij (eq. 9; all active types, dummy included).
 void numberDensity(const Stencil& s, std::span<double> n);
@@ -131,6 +144,11 @@ void viscousCoefficients(const Stencil& s, const OperatorCoefficients& c, WallSl
 /// Viscous term <div(mu grad u)>_i = sum_j c_ij (u_j - u_i) (§3.5), N/m^3 for mu in Pa s.
 void viscousTerm(const Stencil& s, const OperatorCoefficients& c, WallSlip slip,
                  std::span<const double> mu, std::span<const Vector> u, std::span<Vector> out);
+
+/// The same from the coefficients viscousCoefficients() wrote for this stencil (bitwise the
+/// same sums, without evaluating them again).
+void viscousTerm(const Stencil& s, std::span<const double> cij, std::span<const Vector> u,
+                 std::span<Vector> out);
 
 /// Rate of the number density Dn_i/Dt = sum_j dw/dr(r_ij) (u_j - u_i) . e_ij (HS source,
 /// §4.2), with Kernel::derivative's guard max(r, 1.2 R). 1/s.

@@ -69,19 +69,29 @@ struct PairGeometry {
 
 /// Geometry of a pair from its separation r_ij = x_j - x_i (m), distance r = |r_ij| (m) and
 /// weight w(r).
-inline PairGeometry pairGeometry(const Vector& rij, double r, double w,
+/// 1 / r of a pair, 0 for a coincident pair (no direction), 1/m.
+inline double inverseDistance(double r, const OperatorCoefficients& c) {
+    return r > c.coincident ? 1.0 / r : 0.0;
+}
+
+/// The same from the pair's inverseDistance(r, c), computed once per neighbour list
+/// (ops::inverseDistances): the loops are bound by memory and divisions.
+inline PairGeometry pairGeometry(const Vector& rij, double r, double w, double invR,
                                  const OperatorCoefficients& c) {
     PairGeometry g;
     g.r = r;
     g.w = w;
-    // One division per pair: 1/rbar is 1/r except inside the guard, where it is the constant
-    // 1/R (these loops are bound by memory and divisions).
-    const double invR = r > c.coincident ? 1.0 / r : 0.0;
+    // 1/rbar is 1/r except inside the guard, where it is the constant 1/R.
     const bool guarded = r <= c.radius;
     g.rbar = guarded ? c.radius : r;
     g.wOverR = w * (guarded ? c.invRadius : invR);
     g.e = invR * rij;
     return g;
+}
+
+inline PairGeometry pairGeometry(const Vector& rij, double r, double w,
+                                 const OperatorCoefficients& c) {
+    return pairGeometry(rij, r, w, inverseDistance(r, c), c);
 }
 
 namespace pair {
@@ -123,18 +133,49 @@ inline double laplacian(const PairGeometry& g, double phiI, double phiJ) {
     return (phiJ - phiI) * g.wOverR;
 }
 
+/// A pair mean f(a_i, a_j) seen from particle i: f(a_i, a_i) is kept, so that the pairs with
+/// a_j == a_i (most of them: one fluid, one viscosity) skip the division. Bitwise f(a_i, a_j).
+template <double (*Mean)(double, double)> class RowMean {
+public:
+    explicit RowMean(double ai) : ai_(ai), self_(Mean(ai, ai)) {}
+    double operator()(double aj) const { return aj == ai_ ? self_ : Mean(ai_, aj); }
+
+private:
+    double ai_;
+    double self_;
+};
+
+/// 2 / (rho_i + rho_j) from particle i.
+using RowDensityWeight = RowMean<densityWeight>;
+/// mu_ij from particle i.
+using RowHarmonicMean = RowMean<harmonicMean>;
+
+/// PPE pair coefficient a_ij = kappa_L S/(V n0) 2/(rho_i + rho_j) w/rbar (eq. 20) from the
+/// pair's density weight 2/(rho_i + rho_j), m/kg.
+inline double ppeCoefficientOf(const OperatorCoefficients& c, const PairGeometry& g,
+                               double densityWeight) {
+    return c.laplacian * densityWeight * g.wOverR;
+}
+
 /// PPE pair coefficient a_ij = kappa_L S/(V n0) 2/(rho_i + rho_j) w/rbar (eq. 20), m/kg.
 /// Symmetric in i and j.
 inline double ppeCoefficient(const OperatorCoefficients& c, const PairGeometry& g, double rhoI,
                              double rhoJ) {
-    return c.laplacian * densityWeight(rhoI, rhoJ) * g.wOverR;
+    return ppeCoefficientOf(c, g, densityWeight(rhoI, rhoJ));
+}
+
+/// Viscous pair coefficient c_ij = kappa_L S/(V n0) mu_ij w/rbar from the pair viscosity
+/// mu_ij, Pa s / m^2.
+inline double viscousCoefficientOf(const OperatorCoefficients& c, const PairGeometry& g,
+                                   double muIJ) {
+    return c.laplacian * muIJ * g.wOverR;
 }
 
 /// Viscous pair coefficient c_ij = kappa_L S/(V n0) mu_ij w/rbar (§3.5, §4.3), Pa s / m^2.
 /// Symmetric in i and j.
 inline double viscousCoefficient(const OperatorCoefficients& c, const PairGeometry& g, double muI,
                                  double muJ) {
-    return c.laplacian * harmonicMean(muI, muJ) * g.wOverR;
+    return viscousCoefficientOf(c, g, harmonicMean(muI, muJ));
 }
 
 /// HS number-density rate term dw/dr (u_j - u_i) . e (§4.2), 1/s; dwdr = Kernel::derivative(r).

@@ -329,13 +329,16 @@ void FvpSystem::buildNeighbours(std::span<const Vector> x, bool newOrder) {
         active_[i] = f_->type[i] != static_cast<std::int32_t>(ParticleType::Inactive) ? 1 : 0;
     verlet_.update(x, kernel_->cutoff(), box_, active_);
     w_.resize(at(neighbours().totalPairs()));
-    ops::pairWeights(*kernel_, neighbours(), w_);
+    ops::pairWeights(*kernel_, neighbours(), w_, weightCursor_);
+    invR_.resize(w_.size());
+    ops::inverseDistances(neighbours(), coeffs_, invR_);
+    viscousCoefficientsCurrent_ = false;
     if (settings_.pressureOrderingBands && (newOrder || spatialOrder_.order().size() != n))
         spatialOrder_.compute(x, kernel_->cutoff());
 }
 
 void FvpSystem::detectSurface() {
-    const Stencil st(neighbours(), w_, f_->type);
+    const Stencil st(neighbours(), w_, f_->type, invR_);
     const std::size_t n = at(particles_.size());
     n_.resize(n);
     ops::numberDensity(st, n_);
@@ -415,9 +418,14 @@ void FvpSystem::provisionalVelocity(double dt, std::span<const Vector> uStar) {
     const std::size_t n = at(particles_.size());
     uTilde_.resize(n);
     visc_.assign(n, Vector::Zero());
-    const Stencil st(neighbours(), w_, f_->type);
-    if (settings_.viscosityTreatment != ViscosityTreatment::None && settings_.viscosity > 0.0)
-        ops::viscousTerm(st, coeffs_, settings_.wallSlip, mu_, uStar, visc_);
+    const Stencil st(neighbours(), w_, f_->type, invR_);
+    if (settings_.viscosityTreatment != ViscosityTreatment::None && settings_.viscosity > 0.0) {
+        // The coefficients serve the implicit solve of this corrector too (solveVelocity).
+        c_.resize(w_.size());
+        ops::viscousCoefficients(st, coeffs_, settings_.wallSlip, mu_, c_);
+        viscousCoefficientsCurrent_ = true;
+        ops::viscousTerm(st, c_, uStar, visc_);
+    }
     boundaryNormals(normal_);
     for (std::size_t i = 0; i < n; ++i)
         uTilde_[i] = moves(static_cast<Label>(i))
@@ -474,7 +482,7 @@ Vector FvpSystem::normalVelocity(std::size_t i) const {
 
 void FvpSystem::ppeSource(double dt, long corrector) {
     const std::size_t n = at(particles_.size());
-    const Stencil st(neighbours(), w_, pressureTypes_);
+    const Stencil st(neighbours(), w_, pressureTypes_, invR_);
     source_.assign(n, 0.0);
     const double n0 = kernel_->n0();
     const PpeSource kind = settings_.ppeSource;
@@ -558,7 +566,7 @@ NumericalError FvpSystem::solverError(const char* system, const LinearSolveRepor
 
 void FvpSystem::solvePressure(double dt, double t, long stepIndex, long corrector) {
     const std::size_t n = at(particles_.size());
-    const Stencil st(neighbours(), w_, pressureTypes_);
+    const Stencil st(neighbours(), w_, pressureTypes_, invR_);
     {
         auto scope = timedScope(timers_, "assembly");
         a_.resize(w_.size());
@@ -576,7 +584,7 @@ void FvpSystem::solvePressure(double dt, double t, long stepIndex, long correcto
         else
             pressureMap_.build(unknown_);
         diag_.assign(n, settings_.compressibility / (dt * dt));
-        assembleSymmetric(neighbours(), pressureMap_, a_, diag_, A_);
+        assembleSymmetric(neighbours(), pressureMap_, a_, diag_, A_, assemblyScratch_);
         const int m = pressureMap_.size();
         b_.resize(m);
         x_.resize(m);
@@ -622,7 +630,7 @@ void FvpSystem::solvePressure(double dt, double t, long stepIndex, long correcto
 
 void FvpSystem::solveVelocity(double dt, double t, long stepIndex) {
     const std::size_t n = at(particles_.size());
-    const Stencil st(neighbours(), w_, f_->type);
+    const Stencil st(neighbours(), w_, f_->type, invR_);
     accel_.resize(n);
     {
         auto scope = timedScope(timers_, "assembly");
@@ -642,8 +650,11 @@ void FvpSystem::solveVelocity(double dt, double t, long stepIndex) {
     }
     {
         auto scope = timedScope(timers_, "assembly");
-        c_.resize(w_.size());
-        ops::viscousCoefficients(st, coeffs_, settings_.wallSlip, mu_, c_);
+        if (!viscousCoefficientsCurrent_) {
+            c_.resize(w_.size());
+            ops::viscousCoefficients(st, coeffs_, settings_.wallSlip, mu_, c_);
+            viscousCoefficientsCurrent_ = true;
+        }
         unknown_.resize(n);
         for (std::size_t i = 0; i < n; ++i)
             unknown_[i] = moves(static_cast<Label>(i)) &&
@@ -654,7 +665,7 @@ void FvpSystem::solveVelocity(double dt, double t, long stepIndex) {
         diag_.resize(n);
         for (std::size_t i = 0; i < n; ++i)
             diag_[i] = rho_[i] / dt;
-        assembleSymmetric(neighbours(), velocityMap_, c_, diag_, M_);
+        assembleSymmetric(neighbours(), velocityMap_, c_, diag_, M_, assemblyScratch_);
         viscousSolver_->setMatrix(M_);
     }
     const int m = velocityMap_.size();
@@ -705,7 +716,7 @@ void FvpSystem::pressureAccelerationOf(std::span<const double> p, std::vector<Ve
         pg = gradientPressure_;
         types = gradientTypes_;
     }
-    const Stencil st(neighbours(), w_, types);
+    const Stencil st(neighbours(), w_, types, invR_);
     if (settings_.hydrostaticSplit) {
         // p = q + h, h = rho_l g.r on the current positions r*: the form acts on q, the
         // corrected gradient on h (rho_l g exactly wherever B_i is regular).
@@ -748,7 +759,7 @@ void FvpSystem::addProjectionDefect() {
     // (the previous corrector's, or the previous step's in the first corrector) is a defect
     // correction whose fixed point satisfies div(u~ + dt a^p(p)) = 0 with the operators used.
     const std::size_t n = at(particles_.size());
-    const Stencil st(neighbours(), w_, f_->type);
+    const Stencil st(neighbours(), w_, f_->type, invR_);
     pLatest_.assign(f_->pressure.begin(), f_->pressure.end());
     for (std::size_t i = 0; i < n; ++i) {
         const std::int32_t ty = f_->type[i];

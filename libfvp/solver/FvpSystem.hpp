@@ -195,7 +195,11 @@ private:
     std::vector<Vector> xStart_, uStart_, xStar_, uStar_, uTilde_, accel_, visc_;
     std::vector<Vector> normal_; ///< boundary particles' face normals (into the fluid)
     std::vector<double> rho_, mu_, w_, a_, c_, n_, source_, diag_, nStart_;
-    std::vector<double> pLatest_, defect_; ///< consistent projection (ppe.projection)
+    std::vector<Label> weightCursor_;         ///< scratch of ops::pairWeights
+    std::vector<double> invR_;                ///< 1/r of every pair (ops::inverseDistances), 1/m
+    std::vector<int> assemblyScratch_;        ///< scratch of assembleSymmetric
+    bool viscousCoefficientsCurrent_ = false; ///< c_ is that of the current neighbour list
+    std::vector<double> pLatest_, defect_;    ///< consistent projection (ppe.projection)
     std::vector<Vector> accelLatest_, accelSurface_, accelHydro_;
     std::vector<double> pDynamic_, pHydro_;
     std::vector<std::uint8_t> nearSurface_; ///< surface particle or one within r_e

@@ -3,6 +3,8 @@
 #include "libcore/error/Error.hpp"
 #include "libcore/util/OpenMP.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -67,33 +69,18 @@ std::span<const Label> SpatialOrder::compute(std::span<const Vector> positions, 
     return order_;
 }
 
-void assembleSymmetric(const NeighbourList& nl, const UnknownMap& map, std::span<const double> k,
-                       std::span<const double> diag, SparseMatrix& A) {
-    FVP_ASSERT(k.size() == static_cast<std::size_t>(nl.totalPairs()));
+namespace {
+
+/// Row by row, each row sorted by column after its fill: correct for any k, parallel.
+void fillRowsAndSort(const NeighbourList& nl, const UnknownMap& map, std::span<const double> k,
+                     std::span<const double> diag, SparseMatrix& A) {
     const int m = map.size();
     const auto offsets = nl.offsets();
     const auto indices = nl.indices();
-    std::vector<int> counts(static_cast<std::size_t>(m) + 1, 0);
-    const bool fvpParallel = useThreads(m);
-    FVP_OMP_PARALLEL_FOR
-    for (int r = 0; r < m; ++r) {
-        const Label i = map.particle(r);
-        int c = 1; // the diagonal
-        for (Label q = offsets[at(i)]; q < offsets[at(i) + 1]; ++q)
-            c += (map.index(indices[at(q)]) >= 0 && k[at(q)] != 0.0) ? 1 : 0;
-        counts[static_cast<std::size_t>(r) + 1] = c;
-    }
-    for (int r = 0; r < m; ++r)
-        counts[static_cast<std::size_t>(r) + 1] += counts[static_cast<std::size_t>(r)];
-    const int nnz = counts[static_cast<std::size_t>(m)];
-
-    A.resize(m, m);
-    A.resizeNonZeros(nnz);
     int* outer = A.outerIndexPtr();
     int* inner = A.innerIndexPtr();
     double* value = A.valuePtr();
-    for (int r = 0; r <= m; ++r)
-        outer[r] = counts[static_cast<std::size_t>(r)];
+    const bool fvpParallel = useThreads(m);
     FVP_OMP_PARALLEL_FOR
     for (int r = 0; r < m; ++r) {
         const Label i = map.particle(r);
@@ -127,6 +114,94 @@ void assembleSymmetric(const NeighbourList& nl, const UnknownMap& map, std::span
             value[b] = v;
         }
     }
+}
+
+/// The same matrix without sorting, for symmetric k (k_ij = k_ji bitwise, as the PPE and
+/// viscous coefficients are): the rows are visited in ascending order and each entry (r, c) is
+/// written into row c as (c, r), so every row receives its columns in ascending order and its
+/// diagonal on its own turn. Serial. Throws InternalError when the counts show that k is not
+/// symmetric (a row would overflow or stay short).
+void scatterSymmetric(const NeighbourList& nl, const UnknownMap& map, std::span<const double> k,
+                      std::span<const double> diag, SparseMatrix& A, std::vector<int>& cursor) {
+    const int m = map.size();
+    const auto offsets = nl.offsets();
+    const auto indices = nl.indices();
+    const int* outer = A.outerIndexPtr();
+    int* inner = A.innerIndexPtr();
+    double* value = A.valuePtr();
+    cursor.assign(outer, outer + m);
+    const auto asymmetric = [](int row) {
+        return InternalError(fmt::format("assembleSymmetric: the pair coefficients of matrix row "
+                                         "{} are not symmetric (k_ij != k_ji)",
+                                         row));
+    };
+    for (int r = 0; r < m; ++r) {
+        const Label i = map.particle(r);
+        double diagonal = diag[at(i)];
+        for (Label q = offsets[at(i)]; q < offsets[at(i) + 1]; ++q) {
+            const double kij = k[at(q)];
+            if (kij == 0.0)
+                continue;
+            diagonal += kij;
+            const int col = map.index(indices[at(q)]);
+            if (col < 0)
+                continue;
+            int& next = cursor[static_cast<std::size_t>(col)];
+            if (next >= outer[col + 1])
+                throw asymmetric(col);
+            inner[next] = r;
+            value[next++] = -kij;
+        }
+        int& own = cursor[static_cast<std::size_t>(r)];
+        if (own >= outer[r + 1])
+            throw asymmetric(r);
+        inner[own] = r;
+        value[own++] = diagonal;
+    }
+    for (int r = 0; r < m; ++r)
+        if (cursor[static_cast<std::size_t>(r)] != outer[r + 1])
+            throw asymmetric(r);
+}
+
+} // namespace
+
+void assembleSymmetric(const NeighbourList& nl, const UnknownMap& map, std::span<const double> k,
+                       std::span<const double> diag, SparseMatrix& A) {
+    std::vector<int> scratch;
+    assembleSymmetric(nl, map, k, diag, A, scratch);
+}
+
+void assembleSymmetric(const NeighbourList& nl, const UnknownMap& map, std::span<const double> k,
+                       std::span<const double> diag, SparseMatrix& A, std::vector<int>& scratch,
+                       AssemblyMethod method) {
+    FVP_ASSERT(k.size() == static_cast<std::size_t>(nl.totalPairs()));
+    const int m = map.size();
+    const auto offsets = nl.offsets();
+    const auto indices = nl.indices();
+    std::vector<int>& counts = scratch;
+    counts.assign(static_cast<std::size_t>(m) + 1, 0);
+    const bool fvpParallel = useThreads(m);
+    FVP_OMP_PARALLEL_FOR
+    for (int r = 0; r < m; ++r) {
+        const Label i = map.particle(r);
+        int c = 1; // the diagonal
+        for (Label q = offsets[at(i)]; q < offsets[at(i) + 1]; ++q)
+            c += (map.index(indices[at(q)]) >= 0 && k[at(q)] != 0.0) ? 1 : 0;
+        counts[static_cast<std::size_t>(r) + 1] = c;
+    }
+    for (int r = 0; r < m; ++r)
+        counts[static_cast<std::size_t>(r) + 1] += counts[static_cast<std::size_t>(r)];
+    const int nnz = counts[static_cast<std::size_t>(m)];
+
+    A.resize(m, m);
+    A.resizeNonZeros(nnz);
+    int* outer = A.outerIndexPtr();
+    for (int r = 0; r <= m; ++r)
+        outer[r] = counts[static_cast<std::size_t>(r)];
+    if (method == AssemblyMethod::Scatter)
+        scatterSymmetric(nl, map, k, diag, A, scratch);
+    else
+        fillRowsAndSort(nl, map, k, diag, A);
 }
 
 } // namespace fvp

@@ -10,9 +10,11 @@
 // symmetric (k_ij = k_ji) and, with k_ij > 0, an M-matrix [lit: PolyMPS, OpenMPS].
 //
 // The matrix is written straight into Eigen's compressed column storage (full storage, both
-// triangles): count pass, prefix sum, fill pass, each row sorted by column (the diagonal summed
-// in the neighbour list's ascending j order), so the result is bitwise the same for any thread
-// count.
+// triangles): count pass, prefix sum, then a fill that leaves each row sorted by column (the
+// diagonal summed in the neighbour list's ascending j order), so the result is bitwise the same
+// for any thread count. The default fill scatters the rows in ascending order into their
+// transposes, which arrive sorted (k is symmetric); sorting each row after filling it (the other
+// method) took most of the assembly's time in band numbering.
 #pragma once
 
 #include "libcore/neighbour/CellList.hpp"
@@ -65,10 +67,21 @@ private:
     std::vector<Label> order_;
 };
 
+/// How assembleSymmetric fills the rows (the same matrix, bitwise, for symmetric k).
+enum class AssemblyMethod {
+    Scatter, ///< rows visited in ascending order, entry (r, c) written to row c: no sort, serial
+    Sort     ///< each row filled from its own pairs and sorted: parallel (the reference)
+};
+
 /// A = diag + sum k_ij (see above) for the unknowns of `map`; `k` is aligned with
-/// neighbours.indices(), `diag` has one entry per particle. Each column comes out in ascending
-/// row order for any numbering of the map.
+/// neighbours.indices() and symmetric (k_ij = k_ji bitwise; InternalError when the counts show
+/// it is not), `diag` has one entry per particle. Each column comes out in ascending row order
+/// for any numbering of the map.
 void assembleSymmetric(const NeighbourList& neighbours, const UnknownMap& map,
                        std::span<const double> k, std::span<const double> diag, SparseMatrix& A);
+/// The same with the caller's scratch space (m + 1 ints, capacity reused) and a method.
+void assembleSymmetric(const NeighbourList& neighbours, const UnknownMap& map,
+                       std::span<const double> k, std::span<const double> diag, SparseMatrix& A,
+                       std::vector<int>& scratch, AssemblyMethod method = AssemblyMethod::Scatter);
 
 } // namespace fvp

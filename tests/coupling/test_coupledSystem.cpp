@@ -176,9 +176,11 @@ TEST(BodyParticles, MakesTheBodyAndRemovesTheFluidItDisplaces) {
         if (p.type != static_cast<std::int32_t>(ParticleType::Fluid))
             continue;
         EXPECT_GE((p.position - c).norm(), 0.01) << "fluid inside the body";
-        for (const auto& s : scene.particles)
-            if (s.type == static_cast<std::int32_t>(ParticleType::Solid))
+        for (const auto& s : scene.particles) {
+            if (s.type == static_cast<std::int32_t>(ParticleType::Solid)) {
                 EXPECT_GE((p.position - s.position).norm(), 0.75 * dl - 1e-12);
+            }
+        }
     }
     EXPECT_EQ(firstParticleOverlap(scene.particles, 0.5 * dl).first, -1);
 }

@@ -15,8 +15,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <map>
+#include <random>
 #include <tuple>
 
 using namespace fvp;
@@ -291,6 +293,31 @@ TEST_P(FvpOperatorsOnJitteredCloud, CorrectedGradientIsExactForLinearFields) {
     EXPECT_LT(stats.fallbacks, cloud.size() / 4);
     const Label corner = nearest(cloud, Vector(h * dl, h * dl));
     EXPECT_EQ(corrected[at(corner)], diff[at(corner)]);
+}
+
+TEST_P(FvpOperatorsOnJitteredCloud, PairWeightsAreTheKernelOfEveryPairBitwise) {
+    // pairWeights evaluates the kernel once per unordered pair and copies it to the reverse
+    // pair: the copy must be what the kernel gives for that pair's own distance, on a jittered
+    // cloud and across a periodic seam (its separations come from the image).
+    Cloud periodic = periodicLattice(24, 9, {true, false});
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(-0.3 * dl, 0.3 * dl);
+    for (Vector& x : periodic.x)
+        x = periodic.box.wrap(x + Vector(u(rng), u(rng)));
+    periodic.build(*kernel);
+    for (const Cloud* cl : {&cloud, &periodic}) {
+        const auto offsets = cl->neighbours.offsets();
+        const auto r = cl->neighbours.distances();
+        Label evaluated = 0;
+        for (std::size_t k = 0; k < r.size(); ++k) {
+            const double direct = kernel->weight(r[k]);
+            EXPECT_EQ(std::memcmp(&direct, &cl->weights[k], sizeof(double)), 0)
+                << "pair " << k << ": " << cl->weights[k] << " against " << direct;
+            evaluated += direct > 0.0 ? 1 : 0;
+        }
+        EXPECT_GT(evaluated, 10 * cl->size()); // the lists are not empty
+        EXPECT_EQ(static_cast<std::size_t>(offsets.back()), cl->weights.size());
+    }
 }
 
 TEST_P(FvpOperatorsOnJitteredCloud, PairCoefficientsAreSymmetric) {

@@ -35,6 +35,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -193,6 +194,67 @@ TEST(FvpSparseAssembly, AnyNumberingGivesThePermutedMatrixWithSortedColumns) {
     for (int c = 0; c < B.outerSize(); ++c)
         for (int p = B.outerIndexPtr()[c] + 1; p < B.outerIndexPtr()[c + 1]; ++p)
             EXPECT_LT(B.innerIndexPtr()[p - 1], B.innerIndexPtr()[p]) << "column " << c;
+}
+
+TEST(FvpSparseAssembly, ScatterAndSortGiveTheSameMatrixBitwise) {
+    // A jittered cloud in band numbering (columns far from ascending in the particle order),
+    // symmetric coefficients with zeros, a random quarter of Dirichlet particles.
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> jitter(-0.3, 0.3), unit(0.0, 1.0);
+    std::vector<Vector> x;
+    for (int i = 0; i < 30; ++i)
+        for (int j = 0; j < 12; ++j)
+            x.emplace_back(i + jitter(rng), j + jitter(rng));
+    CellList cells;
+    cells.build(x, 3.1);
+    NeighbourList list;
+    list.build(cells, x, 3.1);
+    const auto offsets = list.offsets();
+    const auto indices = list.indices();
+    const auto pairK = [](Label i, Label j) {
+        const Label a = std::min(i, j), b = std::max(i, j);
+        return (a + 2 * b) % 7 == 0
+                   ? 0.0
+                   : 1.0 / (1.0 + static_cast<double>(a) * 0.37 + static_cast<double>(b));
+    };
+    std::vector<double> k(at(list.totalPairs()));
+    for (Label i = 0; i < list.size(); ++i)
+        for (Label q = offsets[at(i)]; q < offsets[at(i) + 1]; ++q)
+            k[at(q)] = pairK(i, indices[at(q)]);
+    std::vector<double> diag(x.size());
+    std::vector<std::uint8_t> unknown(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        diag[i] = unit(rng);
+        unknown[i] = unit(rng) < 0.75 ? 1 : 0;
+    }
+    SpatialOrder order;
+    order.compute(x, 3.1);
+    UnknownMap map;
+    map.build(unknown, order.order());
+    SparseMatrix scattered, sorted;
+    std::vector<int> scratch;
+    assembleSymmetric(list, map, k, diag, scattered, scratch, AssemblyMethod::Scatter);
+    assembleSymmetric(list, map, k, diag, sorted, scratch, AssemblyMethod::Sort);
+    ASSERT_EQ(scattered.nonZeros(), sorted.nonZeros());
+    ASSERT_GT(scattered.nonZeros(), 10 * map.size());
+    const auto n = static_cast<std::size_t>(sorted.nonZeros());
+    EXPECT_TRUE(std::equal(sorted.outerIndexPtr(), sorted.outerIndexPtr() + map.size() + 1,
+                           scattered.outerIndexPtr()));
+    EXPECT_TRUE(
+        std::equal(sorted.innerIndexPtr(), sorted.innerIndexPtr() + n, scattered.innerIndexPtr()));
+    EXPECT_EQ(std::memcmp(sorted.valuePtr(), scattered.valuePtr(), n * sizeof(double)), 0);
+
+    // Coefficients that are not symmetric in their zeros are refused, not assembled wrongly.
+    std::vector<double> skewed(k);
+    bool skewedOne = false;
+    for (Label i = 0; i < list.size() && !skewedOne; ++i)
+        for (Label q = offsets[at(i)]; q < offsets[at(i) + 1] && !skewedOne; ++q)
+            if (k[at(q)] == 0.0 && map.index(i) >= 0 && map.index(indices[at(q)]) >= 0) {
+                skewed[at(q)] = 1.0; // one direction of a pair between two unknowns only
+                skewedOne = true;
+            }
+    ASSERT_TRUE(skewedOne);
+    EXPECT_THROW(assembleSymmetric(list, map, skewed, diag, scattered, scratch), InternalError);
 }
 
 TEST(FvpSparseAssembly, SpatialOrderCutsBandsAcrossTheLongestExtent) {
