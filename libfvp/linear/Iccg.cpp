@@ -106,6 +106,25 @@ void Iccg::setMatrix(const SparseMatrix& A) {
                 fmt::format("diagonal entry A_ii = {} (an SPD matrix has A_ii > 0)", aii));
     }
 
+    // The transpose's pattern: row k of L^T holds the rows i > k of L's column k, ascending.
+    upperStart_.assign(n + 1, 0);
+    for (std::size_t i = 0; i < n; ++i)
+        for (auto e = static_cast<std::size_t>(rowStart_[i]);
+             e + 1 < static_cast<std::size_t>(rowStart_[i + 1]); ++e)
+            ++upperStart_[static_cast<std::size_t>(col_[e]) + 1];
+    for (std::size_t i = 0; i < n; ++i)
+        upperStart_[i + 1] += upperStart_[i];
+    upperCol_.resize(static_cast<std::size_t>(upperStart_[n]));
+    upperFrom_.resize(upperCol_.size());
+    cursor_.assign(upperStart_.begin(), upperStart_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+        for (auto e = static_cast<std::size_t>(rowStart_[i]);
+             e + 1 < static_cast<std::size_t>(rowStart_[i + 1]); ++e) {
+            const auto at = static_cast<std::size_t>(cursor_[static_cast<std::size_t>(col_[e])]++);
+            upperCol_[at] = static_cast<StorageIndex>(i);
+            upperFrom_[at] = static_cast<StorageIndex>(e);
+        }
+
     invDiag_.resize(n);
     mark_.resize(n);
     pos_.resize(n);
@@ -119,6 +138,9 @@ void Iccg::setMatrix(const SparseMatrix& A) {
         alpha = retries == 0 ? firstShift : 2.0 * alpha;
         ++retries;
     }
+    upperVal_.resize(upperFrom_.size());
+    for (std::size_t a = 0; a < upperFrom_.size(); ++a)
+        upperVal_[a] = val_[static_cast<std::size_t>(upperFrom_[a])];
     lastShift_ = alpha;
     if (alpha > 0.0)
         ++shiftCount_;
@@ -213,13 +235,23 @@ void Iccg::Ic0::substitute(const DenseVector& r, DenseVector& z, std::size_t fir
             s0 += val[e] * y[col[e]];
         y[i] = (r[static_cast<Eigen::Index>(i)] - ((s0 + s1) + (s2 + s3))) * inv[i];
     }
-    // L^T z = y, in place (rows in descending order, column-oriented on L^T).
+    // L^T z = y, in place (rows in descending order, gathered from L^T's rows).
+    const StorageIndex* us = s_.upperStart_.data();
+    const StorageIndex* ucol = s_.upperCol_.data();
+    const double* uval = s_.upperVal_.data();
     for (std::size_t i = last; i-- > first;) {
-        const double zi = y[i] * inv[i];
-        y[i] = zi;
-        const auto end = static_cast<std::size_t>(rs[i + 1]) - 1;
-        for (auto e = static_cast<std::size_t>(rs[i]); e < end; ++e)
-            y[col[e]] -= val[e] * zi;
+        double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+        auto e = static_cast<std::size_t>(us[i]);
+        const auto end = static_cast<std::size_t>(us[i + 1]);
+        for (; e + 4 <= end; e += 4) {
+            s0 += uval[e] * y[ucol[e]];
+            s1 += uval[e + 1] * y[ucol[e + 1]];
+            s2 += uval[e + 2] * y[ucol[e + 2]];
+            s3 += uval[e + 3] * y[ucol[e + 3]];
+        }
+        for (; e < end; ++e)
+            s0 += uval[e] * y[ucol[e]];
+        y[i] = (y[i] - ((s0 + s1) + (s2 + s3))) * inv[i];
     }
 }
 

@@ -127,6 +127,10 @@ private:
     std::vector<double> val_;     ///< values of L
     std::vector<double> invDiag_; ///< 1 / L_ii
     std::vector<StorageIndex> mark_, pos_, cursor_;
+    // L^T's strict upper triangle in compressed rows (ascending columns): the backward
+    // substitution then gathers, like the forward one, instead of scattering.
+    std::vector<StorageIndex> upperStart_, upperCol_, upperFrom_; ///< upperFrom_: index in val_
+    std::vector<double> upperVal_;
     long blocks_ = 1;                      ///< the 'blocks' parameter
     std::vector<StorageIndex> blockStart_; ///< first row of each block, then n
     std::vector<StorageIndex> rowBlock_;   ///< block of each row

@@ -100,6 +100,13 @@ struct FvpSystem::Fields {
     }
 };
 
+// Inline: it is asked for every particle in most loops of the step (only this file uses it).
+inline bool FvpSystem::moves(Label i) const {
+    const std::int32_t t = f_->type[at(i)];
+    return t == static_cast<std::int32_t>(ParticleType::Fluid) ||
+           t == static_cast<std::int32_t>(ParticleType::Solid);
+}
+
 FluidState readFluidState(const StateReader& state) {
     FluidState s;
     if (!state.has(std::string(prefix) + "@count"))
@@ -284,12 +291,6 @@ double FvpSystem::maxDeltaT(double t) const {
                 dt = std::min(dt, next - t);
         }
     return dt;
-}
-
-bool FvpSystem::moves(Label i) const {
-    const std::int32_t t = f_->type[at(i)];
-    return t == static_cast<std::int32_t>(ParticleType::Fluid) ||
-           t == static_cast<std::int32_t>(ParticleType::Solid);
 }
 
 void FvpSystem::moveBoundaries(double t, double dt) {
@@ -947,6 +948,9 @@ double FvpSystem::courantRate() const {
     const auto idx = neighbours().indices();
     const double R = coeffs_.radius;
     double rate = 0.0;
+    // A maximum is exact in any order: the same rate for any thread count.
+#pragma omp parallel for schedule(static) reduction(max                                            \
+                                                    : rate) if (useThreads(static_cast <long>(n)))
     for (std::size_t i = 0; i < n; ++i) {
         if (!moves(static_cast<Label>(i)) &&
             f_->type[i] != static_cast<std::int32_t>(ParticleType::Plate))

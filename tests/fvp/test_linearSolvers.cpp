@@ -533,12 +533,14 @@ TEST(FvpIccg, BlocksSolveTheSameSystemForAnyThreadCount) {
             EXPECT_EQ(iterations[0], iterations[k]);
         }
         EXPECT_LT((x[0] - xStar).norm() / xStar.norm(), 1e-6) << blocks << " blocks";
-        if (blocks == 1)
+        if (blocks == 1) {
             oneBlock = iterations[0];
-        else
+        } else {
             EXPECT_GE(iterations[0], oneBlock) << blocks << " blocks";
-        if (blocks == 2)
+        }
+        if (blocks == 2) {
             EXPECT_LE(iterations[0], oneBlock * 4 / 3) << "2 blocks: one cut (111 against 88)";
+        }
     }
 }
 
