@@ -198,6 +198,13 @@ void assembleSymmetric(const NeighbourList& nl, const UnknownMap& map, std::span
     int* outer = A.outerIndexPtr();
     for (int r = 0; r <= m; ++r)
         outer[r] = counts[static_cast<std::size_t>(r)];
+    if (method == AssemblyMethod::Automatic) {
+        int threads = 1;
+#ifdef _OPENMP
+        threads = fvpParallel ? omp_get_max_threads() : 1;
+#endif
+        method = threads > 1 ? AssemblyMethod::Sort : AssemblyMethod::Scatter;
+    }
     if (method == AssemblyMethod::Scatter)
         scatterSymmetric(nl, map, k, diag, A, scratch);
     else

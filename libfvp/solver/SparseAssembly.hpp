@@ -12,9 +12,10 @@
 // The matrix is written straight into Eigen's compressed column storage (full storage, both
 // triangles): count pass, prefix sum, then a fill that leaves each row sorted by column (the
 // diagonal summed in the neighbour list's ascending j order), so the result is bitwise the same
-// for any thread count. The default fill scatters the rows in ascending order into their
-// transposes, which arrive sorted (k is symmetric); sorting each row after filling it (the other
-// method) took most of the assembly's time in band numbering.
+// for any thread count. On one thread the fill scatters the rows in ascending order into their
+// transposes, which arrive sorted (k is symmetric): sorting each row after filling it took most
+// of the assembly's time in band numbering. On several threads each row is filled and sorted on
+// its own (parallel); both give the same matrix bitwise.
 #pragma once
 
 #include "libcore/neighbour/CellList.hpp"
@@ -69,8 +70,9 @@ private:
 
 /// How assembleSymmetric fills the rows (the same matrix, bitwise, for symmetric k).
 enum class AssemblyMethod {
-    Scatter, ///< rows visited in ascending order, entry (r, c) written to row c: no sort, serial
-    Sort     ///< each row filled from its own pairs and sorted: parallel (the reference)
+    Automatic, ///< Sort when the rows are filled by several threads, else Scatter
+    Scatter,   ///< rows visited in ascending order, entry (r, c) written to row c: no sort, serial
+    Sort       ///< each row filled from its own pairs and sorted: parallel (the reference)
 };
 
 /// A = diag + sum k_ij (see above) for the unknowns of `map`; `k` is aligned with
@@ -82,6 +84,6 @@ void assembleSymmetric(const NeighbourList& neighbours, const UnknownMap& map,
 /// The same with the caller's scratch space (m + 1 ints, capacity reused) and a method.
 void assembleSymmetric(const NeighbourList& neighbours, const UnknownMap& map,
                        std::span<const double> k, std::span<const double> diag, SparseMatrix& A,
-                       std::vector<int>& scratch, AssemblyMethod method = AssemblyMethod::Scatter);
+                       std::vector<int>& scratch, AssemblyMethod method = AssemblyMethod::Automatic);
 
 } // namespace fvp
