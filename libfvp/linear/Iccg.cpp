@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 
 namespace fvp::linearSolvers {
 
@@ -19,6 +21,11 @@ ParameterSchema Iccg::schema() {
         .max(static_cast<double>(maxBlocks))
         .doc("diagonal blocks of the factorisation (block-Jacobi IC(0)), factorised and applied "
              "in parallel; results depend on this number, never on the thread count");
+    s.integer("domains").defaultValue(1).min(1.0).max(2.0).doc(
+        "2: number the unknowns as two halves and the separator between them (last), so "
+        "that the two halves are factorised and substituted in parallel with the full "
+        "IC(0) (no coupling dropped); results depend on this number, never on the thread "
+        "count; needs blocks: 1");
     s.boolean("reuseFactor")
         .defaultValue(true)
         .doc("keep the factor of a step's first PISO corrector for its other correctors when "
@@ -35,7 +42,16 @@ std::string Iccg::description() {
 Iccg::Iccg(const ModelChoice& choice)
     : LinearSolver(choice), controls_(linear::SolverControls::read(choice, true)),
       blocks_(choice.coeffs ? choice.coeffs->integer("blocks") : 1),
-      reuseFactor_(choice.coeffs ? choice.coeffs->boolean("reuseFactor") : true) {}
+      domains_(choice.coeffs ? choice.coeffs->integer("domains") : 1),
+      reuseFactor_(choice.coeffs ? choice.coeffs->boolean("reuseFactor") : true) {
+    if (blocks_ > 1 && domains_ > 1)
+        throw InputError(fmt::format("iccg: blocks: {} and domains: {} together; the two ways "
+                                     "of parallelising the factor exclude each other",
+                                     blocks_, domains_),
+                         choice.dict.location(),
+                         "set one of them to 1 (domains: 2 keeps every coupling, blocks drops "
+                         "those between blocks)");
+}
 
 void Iccg::updateMatrix(const SparseMatrix& A) {
     if (!reuseFactor_ || A_ == nullptr || A.rows() != static_cast<Eigen::Index>(invDiag_.size())) {
@@ -68,17 +84,34 @@ void Iccg::setMatrix(const SparseMatrix& A) {
     for (std::size_t b = 0; b < nBlocks; ++b)
         std::fill(rowBlock_.begin() + blockStart_[b], rowBlock_.begin() + blockStart_[b + 1],
                   static_cast<StorageIndex>(b));
+    separatorStart_ = static_cast<StorageIndex>(n);
+    perm_.clear();
+    if (domains_ > 1)
+        numberDomains(A);
+    const bool permuted = !perm_.empty();
     const auto inFactor = [&](std::size_t i, std::size_t j) {
         return i >= j && rowBlock_[i] == rowBlock_[j];
+    };
+    // Row i (column j) of the factor is row (column) oldOf(i) of A.
+    const auto oldOf = [&](std::size_t i) {
+        return permuted ? static_cast<std::size_t>(perm_[i]) : i;
+    };
+    const auto newOf = [&](StorageIndex i) {
+        return permuted ? static_cast<std::size_t>(invPerm_[static_cast<std::size_t>(i)])
+                        : static_cast<std::size_t>(i);
     };
 
     // Lower triangle of A in compressed rows: count, prefix sum, fill in column order (so every
     // row comes out in ascending column order, its diagonal last).
     rowStart_.assign(n + 1, 0);
-    for (std::size_t j = 0; j < n; ++j)
-        for (StorageIndex p = outer[j]; p < outer[j + 1]; ++p)
-            if (inFactor(static_cast<std::size_t>(inner[p]), j))
-                ++rowStart_[static_cast<std::size_t>(inner[p]) + 1];
+    for (std::size_t j = 0; j < n; ++j) {
+        const std::size_t jo = oldOf(j);
+        for (StorageIndex p = outer[jo]; p < outer[jo + 1]; ++p) {
+            const std::size_t i = newOf(inner[p]);
+            if (inFactor(i, j))
+                ++rowStart_[i + 1];
+        }
+    }
     for (std::size_t i = 0; i < n; ++i)
         rowStart_[i + 1] += rowStart_[i];
     const auto nnz = static_cast<std::size_t>(rowStart_[n]);
@@ -86,15 +119,17 @@ void Iccg::setMatrix(const SparseMatrix& A) {
     lowerA_.resize(nnz);
     val_.resize(nnz);
     cursor_.assign(rowStart_.begin(), rowStart_.end() - 1);
-    for (std::size_t j = 0; j < n; ++j)
-        for (StorageIndex p = outer[j]; p < outer[j + 1]; ++p) {
-            const auto i = static_cast<std::size_t>(inner[p]);
+    for (std::size_t j = 0; j < n; ++j) {
+        const std::size_t jo = oldOf(j);
+        for (StorageIndex p = outer[jo]; p < outer[jo + 1]; ++p) {
+            const std::size_t i = newOf(inner[p]);
             if (!inFactor(i, j))
                 continue;
             const auto at = static_cast<std::size_t>(cursor_[i]++);
             col_[at] = static_cast<StorageIndex>(j);
             lowerA_[at] = v[p];
         }
+    }
     for (std::size_t i = 0; i < n; ++i) {
         const bool hasDiagonal = rowStart_[i + 1] > rowStart_[i] &&
                                  static_cast<std::size_t>(col_[rowStart_[i + 1] - 1]) == i;
@@ -148,6 +183,52 @@ void Iccg::setMatrix(const SparseMatrix& A) {
     A_ = &A;
 }
 
+void Iccg::numberDomains(const SparseMatrix& A) {
+    const auto n = static_cast<std::size_t>(A.rows());
+    if (n < minDomainRows)
+        return; // too small to pay for two threads: one range, the identity numbering
+    const StorageIndex* outer = A.outerIndexPtr();
+    const StorageIndex* inner = A.innerIndexPtr();
+    // Rows below the cut that couple to a row at or above it form the separator; the rest of
+    // those below (first half) and those above (second half) then never couple. The cut is
+    // moved once so that the halves are of equal size.
+    std::vector<std::uint8_t>& separator = separatorMark_;
+    std::size_t cut = n / 2;
+    std::size_t separators = 0;
+    for (int pass = 0; pass < 2; ++pass) {
+        separator.assign(n, 0);
+        separators = 0;
+        for (std::size_t i = 0; i < cut; ++i)
+            for (StorageIndex p = outer[i]; p < outer[i + 1]; ++p)
+                if (static_cast<std::size_t>(inner[p]) >= cut) {
+                    separator[i] = 1;
+                    ++separators;
+                    break;
+                }
+        if (pass == 0)
+            cut = std::min(n - 1, (n + separators) / 2);
+    }
+    if (separators == 0 || 2 * separators > n)
+        return; // no coupling to cut, or no two halves to speak of
+    perm_.resize(n);
+    invPerm_.resize(n);
+    std::size_t next = 0;
+    for (std::size_t i = 0; i < cut; ++i)
+        if (!separator[i])
+            perm_[next++] = static_cast<StorageIndex>(i);
+    const std::size_t firstHalf = next;
+    for (std::size_t i = cut; i < n; ++i)
+        perm_[next++] = static_cast<StorageIndex>(i);
+    const std::size_t halves = next;
+    for (std::size_t i = 0; i < cut; ++i)
+        if (separator[i])
+            perm_[next++] = static_cast<StorageIndex>(i);
+    for (std::size_t k = 0; k < n; ++k)
+        invPerm_[static_cast<std::size_t>(perm_[k])] = static_cast<StorageIndex>(k);
+    blockStart_ = {0, static_cast<StorageIndex>(firstHalf), static_cast<StorageIndex>(halves)};
+    separatorStart_ = static_cast<StorageIndex>(halves);
+}
+
 bool Iccg::factorise(double alpha) {
     std::copy(lowerA_.begin(), lowerA_.end(), val_.begin());
     std::fill(mark_.begin(), mark_.end(), StorageIndex(-1));
@@ -166,7 +247,9 @@ bool Iccg::factorise(double alpha) {
             failedRow_ = row;
             return false;
         }
-    return true;
+    // The separator of domains: 2, after both halves (its rows read theirs).
+    failedRow_ = factoriseRows(alpha, static_cast<std::size_t>(separatorStart_), invDiag_.size());
+    return failedRow_ < 0;
 }
 
 long Iccg::factoriseRows(double alpha, std::size_t first, std::size_t last) {
@@ -203,24 +286,65 @@ long Iccg::factoriseRows(double alpha, std::size_t first, std::size_t last) {
 
 void Iccg::Ic0::apply(const DenseVector& r, DenseVector& z) const {
     const auto& start = s_.blockStart_;
-    const std::size_t nBlocks = start.size() - 1;
-    const bool fvpParallel = nBlocks > 1 && useThreads(static_cast<long>(s_.invDiag_.size()));
-    FVP_OMP_PARALLEL_FOR
-    for (long b = 0; b < static_cast<long>(nBlocks); ++b)
-        substitute(r, z, static_cast<std::size_t>(start[static_cast<std::size_t>(b)]),
-                   static_cast<std::size_t>(start[static_cast<std::size_t>(b) + 1]));
+    const auto nBlocks = static_cast<long>(start.size()) - 1;
+    const std::size_t n = s_.invDiag_.size();
+    const auto separator = static_cast<std::size_t>(s_.separatorStart_);
+    const bool fvpParallel = nBlocks > 1 && useThreads(static_cast<long>(n));
+    if (z.size() != r.size())
+        z.resize(r.size());
+    // With domains: 2 the factor is that of P A P^T: y = P r, solve, z = P^T y.
+    const bool permuted = !s_.perm_.empty();
+    DenseVector& y = permuted ? s_.permuted_ : z;
+    if (permuted) {
+        if (y.size() != r.size())
+            y.resize(r.size());
+        for (std::size_t k = 0; k < n; ++k)
+            y[static_cast<Eigen::Index>(k)] = r[static_cast<Eigen::Index>(s_.perm_[k])];
+    } else {
+        y = r;
+    }
+    const auto range = [&](long b) {
+        return std::pair{static_cast<std::size_t>(start[static_cast<std::size_t>(b)]),
+                         static_cast<std::size_t>(start[static_cast<std::size_t>(b) + 1])};
+    };
+    double* v = y.data();
+    if (separator == n) {
+        // Blocks only (or one range): each block's two substitutions on its own.
+        FVP_OMP_PARALLEL_FOR
+        for (long b = 0; b < nBlocks; ++b) {
+            const auto [first, last] = range(b);
+            forward(v, first, last);
+            backward(v, first, last);
+        }
+    } else {
+        // The halves, then the separator, which reads both; backwards in the reverse order.
+        FVP_OMP_PARALLEL_FOR
+        for (long b = 0; b < nBlocks; ++b) {
+            const auto [first, last] = range(b);
+            forward(v, first, last);
+        }
+        forward(v, separator, n);
+        backward(v, separator, n);
+        FVP_OMP_PARALLEL_FOR
+        for (long b = 0; b < nBlocks; ++b) {
+            const auto [first, last] = range(b);
+            backward(v, first, last);
+        }
+    }
+    if (permuted)
+        for (std::size_t k = 0; k < n; ++k)
+            z[static_cast<Eigen::Index>(s_.perm_[k])] = y[static_cast<Eigen::Index>(k)];
 }
 
-void Iccg::Ic0::substitute(const DenseVector& r, DenseVector& z, std::size_t first,
-                           std::size_t last) const {
+void Iccg::Ic0::forward(double* y, std::size_t first, std::size_t last) const {
     const StorageIndex* rs = s_.rowStart_.data();
     const StorageIndex* col = s_.col_.data();
     const double* val = s_.val_.data();
     const double* inv = s_.invDiag_.data();
-    double* y = z.data();
-    // L y = r (rows in ascending order; a block's rows reference only its own columns).
-    // Four partial sums per row, as in linear::multiply: the latest y (the row's last columns)
-    // then waits for the previous row only at the end of the row.
+    // L y = r in place (rows in ascending order; a row references earlier rows of its block or
+    // half, and the separator's rows any row before them). Four partial sums per row, as in
+    // linear::multiply: the latest y (the row's last columns) then waits for the previous row
+    // only at the end of the row.
     for (std::size_t i = first; i < last; ++i) {
         double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
         auto e = static_cast<std::size_t>(rs[i]);
@@ -233,12 +357,16 @@ void Iccg::Ic0::substitute(const DenseVector& r, DenseVector& z, std::size_t fir
         }
         for (; e < end; ++e)
             s0 += val[e] * y[col[e]];
-        y[i] = (r[static_cast<Eigen::Index>(i)] - ((s0 + s1) + (s2 + s3))) * inv[i];
+        y[i] = (y[i] - ((s0 + s1) + (s2 + s3))) * inv[i];
     }
+}
+
+void Iccg::Ic0::backward(double* y, std::size_t first, std::size_t last) const {
     // L^T z = y, in place (rows in descending order, gathered from L^T's rows).
     const StorageIndex* us = s_.upperStart_.data();
     const StorageIndex* ucol = s_.upperCol_.data();
     const double* uval = s_.upperVal_.data();
+    const double* inv = s_.invDiag_.data();
     for (std::size_t i = last; i-- > first;) {
         double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
         auto e = static_cast<std::size_t>(us[i]);

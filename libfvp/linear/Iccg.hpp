@@ -24,6 +24,16 @@
 //   parallel. CG still solves A x = b; the preconditioner is weaker at the cuts (a few more
 //   iterations). The blocks depend on B only, never on the thread count.
 //
+//   domains = 2 (nested dissection with one separator, for two threads): the rows below the
+//   middle that couple to a row above it are the separator; the unknowns are renumbered as
+//   [the rest of the lower half | the upper half | the separator], P A P^T. The two halves do
+//   not couple, so their rows are factorised and substituted in parallel, the separator's (a
+//   few per cent of the rows, reading both halves) after them, on one thread; every entry of A
+//   stays in the factor (L L^T = P A P^T on A's pattern), so the preconditioner loses nothing
+//   at the cut, unlike blocks, and needs a few per cent more iterations than the band
+//   numbering alone. The numbering is a function of A's pattern only; matrices below 256 rows
+//   keep one range. blocks and domains exclude each other.
+//
 //   solve(b, x): preconditioned CG from the initial guess x (linear::preconditionedCg), with
 //   M^-1 r = L^-T L^-1 r by a forward and a backward substitution. Every row is computed in a
 //   fixed order by one thread: x is bitwise the same for any OpenMP thread count. The true
@@ -42,12 +52,13 @@
 // Usage (system/fvpSolution.yaml)
 //     pressure:
 //       type: iccg
-//       iccg: { tolerance: 1e-9, maxIterations: 2000, blocks: 1, reuseFactor: true }
+//       iccg: { tolerance: 1e-9, maxIterations: 2000, blocks: 1, domains: 1, reuseFactor: true }
 //
 // Parameters
 //     tolerance      -  default 1e-9, in (0, 1)  relative residual ||b - A x||_2 / ||b||_2
 //     maxIterations  -  default 2000, >= 1       CG iterations before non-convergence is reported
 //     blocks         -  default 1, 1..64         diagonal blocks of the factor (parallel)
+//     domains        -  default 1, 1..2          two halves and a separator (parallel, exact)
 //     reuseFactor    -  default true             keep the factor over a step's correctors
 //
 // References
@@ -55,7 +66,9 @@
 //   T. A. Manteuffel, Math. Comp. 34 (1980) 473-497 (shifted incomplete Cholesky).
 //   M. R. Hestenes, E. Stiefel, J. Res. Nat. Bur. Standards 49 (1952) 409-436 (CG).
 //   Y. Saad, Iterative Methods for Sparse Linear Systems, 2nd ed., SIAM (2003), §12.2
-//   (block-Jacobi preconditioners).
+//   (block-Jacobi preconditioners), §3.3.3 and §12.4 (nested dissection, multicolour and
+//   domain orderings for parallel ILU).
+//   A. George, SIAM J. Numer. Anal. 10 (1973) 345-363 (nested dissection).
 //   S. Zhang et al., J. Comput. Phys. 228 (2009) 2552-2565 (ICCG for the PPE).
 #pragma once
 
@@ -63,6 +76,7 @@
 
 #include <Eigen/SparseCore>
 
+#include <cstdint>
 #include <vector>
 
 namespace fvp::linearSolvers {
@@ -80,6 +94,8 @@ public:
     static constexpr int maxShiftRetries = 60;
     /// Most diagonal blocks of the factor (far more than the cores of the machines in view).
     static constexpr long maxBlocks = 64;
+    /// Fewest rows that domains: 2 splits (below, one range: not worth two threads).
+    static constexpr std::size_t minDomainRows = 256;
 
     static ParameterSchema schema();
     static std::string description();
@@ -98,8 +114,16 @@ public:
     double lastShift() const { return lastShift_; }
     /// Number of factorisations since construction that needed a shift.
     long shiftCount() const { return shiftCount_; }
-    /// The factor of the last setMatrix (valid until the next one; updateMatrix keeps it).
+    /// The factor of the last setMatrix (valid until the next one; updateMatrix keeps it), of
+    /// P A P^T with P = permutation() (domains: 2).
     Factor factor() const;
+    /// Row k of the factor is row permutation()[k] of A; empty for the identity.
+    const std::vector<StorageIndex>& permutation() const { return perm_; }
+    /// Rows of the factor from which the separator of domains: 2 starts (n: none).
+    StorageIndex separatorStart() const { return separatorStart_; }
+    /// The first rows of the ranges factorised in parallel (the blocks, or the two halves),
+    /// then the end of the last.
+    const std::vector<StorageIndex>& rangeStarts() const { return blockStart_; }
 
 private:
     class Ic0 final : public linear::Preconditioner {
@@ -108,11 +132,16 @@ private:
         void apply(const DenseVector& r, DenseVector& z) const override;
 
     private:
-        /// Forward and backward substitution of the rows [first, last) of one block.
-        void substitute(const DenseVector& r, DenseVector& z, std::size_t first,
-                        std::size_t last) const;
+        /// L y = r on the rows [first, last), in place (y holds r there on entry).
+        void forward(double* y, std::size_t first, std::size_t last) const;
+        /// L^T z = y on the rows [first, last), in place.
+        void backward(double* y, std::size_t first, std::size_t last) const;
         const Iccg& s_;
     };
+
+    /// domains: 2: perm_, invPerm_, blockStart_ (the two halves) and separatorStart_ for A's
+    /// pattern; leaves the identity numbering (perm_ empty) for a small or uncoupled matrix.
+    void numberDomains(const SparseMatrix& A);
 
     /// Factorise A + alpha diag(A) into val_; false (and failedRow_) at the first pivot <= 0.
     bool factorise(double alpha);
@@ -131,7 +160,13 @@ private:
     // substitution then gathers, like the forward one, instead of scattering.
     std::vector<StorageIndex> upperStart_, upperCol_, upperFrom_; ///< upperFrom_: index in val_
     std::vector<double> upperVal_;
-    long blocks_ = 1;                      ///< the 'blocks' parameter
+    long blocks_ = 1;                   ///< the 'blocks' parameter
+    long domains_ = 1;                  ///< the 'domains' parameter
+    std::vector<StorageIndex> perm_;    ///< factor row k is A's row perm_[k] (empty: same)
+    std::vector<StorageIndex> invPerm_; ///< A's row i is factor row invPerm_[i]
+    StorageIndex separatorStart_ = 0;   ///< first separator row (n: none)
+    std::vector<std::uint8_t> separatorMark_;
+    mutable DenseVector permuted_;         ///< P r, then the solution, in apply()
     std::vector<StorageIndex> blockStart_; ///< first row of each block, then n
     std::vector<StorageIndex> rowBlock_;   ///< block of each row
     std::vector<long> failedInBlock_;      ///< per block: first row with a pivot <= 0, or -1

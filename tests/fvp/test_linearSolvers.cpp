@@ -544,6 +544,111 @@ TEST(FvpIccg, BlocksSolveTheSameSystemForAnyThreadCount) {
     }
 }
 
+TEST(FvpIccg, TwoDomainsFactorIsTheFullIc0OfTheRenumberedMatrix) {
+    // domains: 2 renumbers the rows as [first half without the separator | second half |
+    // separator]; the halves never couple, and nothing is dropped: L L^T = P A P^T on the whole
+    // pattern of A, unlike blocks.
+    const SparseMatrix A = irregularMMatrix(30, 24, 3);
+    const auto s = makeIccgWith("domains: 2");
+    s->setMatrix(A);
+    const auto& perm = s->permutation();
+    ASSERT_EQ(perm.size(), static_cast<std::size_t>(A.rows()));
+    const auto sep = static_cast<Eigen::Index>(s->separatorStart());
+    EXPECT_GT(sep, A.rows() * 3 / 4); // a thin separator
+    EXPECT_LT(sep, A.rows());
+    std::vector<Eigen::Index> newOf(perm.size());
+    for (std::size_t k = 0; k < perm.size(); ++k)
+        newOf[static_cast<std::size_t>(perm[k])] = static_cast<Eigen::Index>(k);
+    const SparseMatrix Ls = s->factor();
+    const SparseMatrix LLt = Ls * SparseMatrix(Ls.transpose());
+    const double scale = A.coeffs().cwiseAbs().maxCoeff();
+    long entries = 0;
+    for (Eigen::Index j = 0; j < A.outerSize(); ++j)
+        for (SparseMatrix::InnerIterator it(A, j); it; ++it) {
+            const Eigen::Index i = newOf[static_cast<std::size_t>(it.row())];
+            const Eigen::Index k = newOf[static_cast<std::size_t>(it.col())];
+            if (i < k)
+                continue;
+            EXPECT_NE(Ls.coeff(i, k), 0.0) << "(" << i << ", " << k << ") dropped";
+            EXPECT_NEAR(LLt.coeff(i, k), it.value(), 1e-12 * scale);
+            ++entries;
+        }
+    EXPECT_EQ(entries, (A.nonZeros() + A.rows()) / 2);
+    // The halves are independent: no row of the second half reads the first; they are of
+    // about equal size.
+    const auto& starts = s->rangeStarts();
+    ASSERT_EQ(starts.size(), 3u);
+    const Eigen::Index second = starts[1];
+    EXPECT_EQ(starts[2], sep);
+    EXPECT_NEAR(static_cast<double>(second), static_cast<double>(sep - second),
+                0.05 * static_cast<double>(sep));
+    long fromSecondToFirst = 0, withinSecond = 0;
+    for (Eigen::Index i = second; i < sep; ++i)
+        for (SparseMatrix::InnerIterator it(Ls, i); it; ++it) // Ls is column-major: column i
+            if (it.row() >= second && it.row() < sep)
+                ++withinSecond;
+    for (Eigen::Index k = 0; k < second; ++k)
+        for (SparseMatrix::InnerIterator it(Ls, k); it; ++it)
+            if (it.row() >= second && it.row() < sep)
+                ++fromSecondToFirst;
+    EXPECT_EQ(fromSecondToFirst, 0);
+    EXPECT_GT(withinSecond, sep - second);
+}
+
+TEST(FvpIccg, TwoDomainsSolveTheSameSystemForAnyThreadCount) {
+    // Same solution as one range to the tolerance, nearly the same iterations (no coupling is
+    // dropped, only the numbering changes), bitwise the same on 1, 2 and 4 threads.
+    const SparseMatrix A = poisson(100, 100);
+    const DenseVector xStar = knownSolution(A.rows());
+    const DenseVector b = A * xStar;
+    const auto one = makeIccgWith("domains: 1");
+    one->setMatrix(A);
+    DenseVector x1;
+    const long oneRange = one->solve(b, x1).iterations;
+    std::vector<DenseVector> x;
+    std::vector<long> iterations;
+#ifdef _OPENMP
+    const int saved = omp_get_max_threads();
+    for (const int t : {1, 2, 4}) {
+        omp_set_num_threads(t);
+#else
+    for (int t = 0; t < 1; ++t) {
+#endif
+        const auto s = makeIccgWith("domains: 2");
+        s->setMatrix(A);
+        EXPECT_FALSE(s->permutation().empty());
+        x.emplace_back();
+        const LinearSolveReport r = s->solve(b, x.back());
+        EXPECT_TRUE(r.converged);
+        EXPECT_LE(trueResidual(A, b, x.back()), 1e-9);
+        iterations.push_back(r.iterations);
+    }
+#ifdef _OPENMP
+    omp_set_num_threads(saved);
+#endif
+    for (std::size_t k = 1; k < x.size(); ++k) {
+        EXPECT_TRUE(bitwiseEqual(x[0], x[k])) << "run " << k;
+        EXPECT_EQ(iterations[0], iterations[k]);
+    }
+    EXPECT_LT((x[0] - xStar).norm() / xStar.norm(), 1e-6);
+    EXPECT_LE(iterations[0], oneRange * 11 / 10)
+        << "domains: 2 " << iterations[0] << ", one range " << oneRange;
+    // A small system keeps one range.
+    const auto small = makeIccgWith("domains: 2");
+    small->setMatrix(poisson(10, 10));
+    EXPECT_TRUE(small->permutation().empty());
+}
+
+TEST(FvpIccg, BlocksAndDomainsTogetherAreRefused) {
+    try {
+        makeIccgWith("blocks: 2, domains: 2");
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("blocks: 2 and domains: 2"), std::string::npos)
+            << e.what();
+    }
+}
+
 /// iccg with the given reuseFactor.
 std::unique_ptr<linearSolvers::Iccg> makeReuseIccg(bool reuse) {
     return makeIccgWith(fmt::format("reuseFactor: {}", reuse));
