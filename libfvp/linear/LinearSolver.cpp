@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -58,6 +59,21 @@ void requireFinite(const SparseMatrix& A, const std::string& solver) {
     const double* v = A.valuePtr();
     const auto* outer = A.outerIndexPtr();
     const auto* inner = A.innerIndexPtr();
+    // x - x is 0 for a finite x and NaN otherwise: one branch-free (vectorised) pass finds
+    // whether there is anything to report; the search for the entry runs only then.
+    const auto nnz = static_cast<std::size_t>(A.nonZeros());
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    std::size_t q = 0;
+    for (; q + 4 <= nnz; q += 4) {
+        s0 += v[q] - v[q];
+        s1 += v[q + 1] - v[q + 1];
+        s2 += v[q + 2] - v[q + 2];
+        s3 += v[q + 3] - v[q + 3];
+    }
+    for (; q < nnz; ++q)
+        s0 += v[q] - v[q];
+    if (s0 + s1 + s2 + s3 == 0.0)
+        return;
     for (Eigen::Index j = 0; j < A.outerSize(); ++j)
         for (auto p = outer[j]; p < outer[j + 1]; ++p)
             if (!std::isfinite(v[p]))
@@ -86,10 +102,13 @@ void positiveDiagonal(const SparseMatrix& A, const std::string& solver, DenseVec
     const auto* outer = A.outerIndexPtr();
     const auto* inner = A.innerIndexPtr();
     for (Eigen::Index j = 0; j < n; ++j) {
-        double ajj = 0.0;
-        for (auto p = outer[j]; p < outer[j + 1]; ++p)
-            if (inner[p] == j)
-                ajj = v[p];
+        // Rows ascending within a column (compressed storage): search, do not scan.
+        const auto* first = inner + outer[j];
+        const auto* last = inner + outer[j + 1];
+        const auto* at = std::lower_bound(first, last, static_cast<int>(j));
+        if (at == last || *at != j) // not sorted after all (a hand-made matrix): scan
+            at = std::find(first, last, static_cast<int>(j));
+        const double ajj = at != last ? v[at - inner] : 0.0;
         if (!(ajj > 0.0))
             throwNotPositiveDefinite(
                 solver, static_cast<long>(j),
