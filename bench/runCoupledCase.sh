@@ -2,8 +2,9 @@
 # The 6-layer wet collapse of tutorials/fvpDem/damBreakCylinders (DEM on, dl = DL) from t = -1 s
 # (the settling) to END, REPEAT times per configuration, the configurations alternating run by
 # run so that a drift of the machine's speed hits them alike. A configuration is
-# "threads:threshold:viscous[:reuse]": OMP_NUM_THREADS, OPENFVP_PARALLEL_THRESHOLD, the viscous
-# solver and iccg's reuseFactor for the pressure ("-" for the default). Reports per
+# "threads:threshold:viscous[:reuse[:domains]]": OMP_NUM_THREADS, OPENFVP_PARALLEL_THRESHOLD,
+# the viscous solver, and iccg's reuseFactor and domains for the pressure ("-" for the
+# default). Reports per
 # configuration the wall time of each run (particleGen, checkCase and fvpDemFlow), its median,
 # the solver's own wall time, its peak resident memory and the time of the pressure
 # preconditioner (the profile's 'pressure setup'), as a Markdown table on stdout
@@ -14,6 +15,7 @@
 #   END=-0.95 REPEAT=2 CONFIGS="1:-:iccg 1:-:jacobiCG" bench/runCoupledCase.sh
 #   END=-0.95 REPEAT=2 CONFIGS="1:-:- 2:256:- 2:1000:- 2:2000:- 2:4096:-" bench/runCoupledCase.sh
 #   END=-0.97 REPEAT=3 PERF=1 CONFIGS="1:-:-:true 1:-:-:false" bench/runCoupledCase.sh
+#   END=-0.97 REPEAT=5 CONFIGS="2:-:-:-:1 2:-:-:-:2" bench/runCoupledCase.sh
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${OPENFVP_BIN:-$root/build/bin}"
@@ -29,8 +31,9 @@ template="$root/tutorials/fvpDem/damBreakCylinders/template"
 for r in $(seq "$REPEAT"); do
     k=0
     for config in $CONFIGS; do
-        IFS=: read -r threads threshold viscous reuse <<<"$config"
+        IFS=: read -r threads threshold viscous reuse domains <<<"$config"
         reuse=${reuse:--}
+        domains=${domains:--}
         c="$work/case$k"
         rm -rf "$c" && mkdir -p "$c" && cp -r "$template/system" "$template/constant" "$c/"
         for kv in LAYERS=6 COLLISIONS=on DL="$DL"; do
@@ -39,8 +42,13 @@ for r in $(seq "$REPEAT"); do
         "$bin/fvpDictionary" "$c/system/controlDict.yaml" endTime --set "$END" > /dev/null
         : > "$c/system/fvpSolution.yaml"
         [ "$viscous" = - ] || printf 'viscous: { type: %s }\n' "$viscous" >> "$c/system/fvpSolution.yaml"
-        [ "$reuse" = - ] ||
-            printf 'pressure: { type: iccg, iccg: { reuseFactor: %s } }\n' "$reuse" >> "$c/system/fvpSolution.yaml"
+        iccg=()
+        [ "$reuse" = - ] || iccg+=("reuseFactor: $reuse")
+        [ "$domains" = - ] || iccg+=("domains: $domains")
+        if [ ${#iccg[@]} -gt 0 ]; then
+            entries=$(IFS=,; echo "${iccg[*]}")
+            printf 'pressure: { type: iccg, iccg: { %s } }\n' "$entries" >> "$c/system/fvpSolution.yaml"
+        fi
         env=()
         [ "$threads" = - ] || env+=("OMP_NUM_THREADS=$threads")
         [ "$threshold" = - ] || env+=("OPENFVP_PARALLEL_THRESHOLD=$threshold")
@@ -68,7 +76,7 @@ for line in open(sys.argv[1]):
     runs.setdefault((int(k), config), []).append(
         (float(total), float(solver), int(rss), float(setup), None if instr == "-" else int(instr)))
 print(f"6 layers, DEM, dl = {sys.argv[3]} m, t = -1 s to {sys.argv[2]} s\n")
-print("| threads : threshold : viscous : reuse | wall of each run [s] | median [s] | solver median [s] | "
+print("| threads : threshold : viscous : reuse : domains | wall of each run [s] | median [s] | solver median [s] | "
       "peak RSS [MB] | pressure setup median [s] | instructions (median) |")
 print("|---|---|---|---|---|---|---|")
 for (k, config), r in sorted(runs.items()):

@@ -7,7 +7,8 @@
 # as a Markdown table on stdout (docs/performance.md). VISCOUS selects the solvers of the
 # implicit viscous system (default: the solver's default, jacobiCG), each to 1e-10 (METHOD §4.3).
 # BLOCKS gives the iccg pressure solver's 'blocks' (block-Jacobi IC(0); default 1; ignored by
-# the other solvers), shown as "iccg (B blocks)". ORDERING gives the numberings of the PPE
+# the other solvers), shown as "iccg (B blocks)"; DOMAINS its 'domains' (1 or 2, shown as
+# "iccg (2 domains)"). ORDERING gives the numberings of the PPE
 # unknowns (pressureOrdering: bands, the default, or particles), shown after the solver.
 # REUSE gives iccg's 'reuseFactor' and boomerAMG's 'reuseHierarchy' (true, the default: the
 # step's preconditioner kept over its correctors; false: a new one per corrector), shown as
@@ -18,6 +19,7 @@
 #   SPACINGS="0.002" SOLVERS=iccg THREADS="1 2" REPEAT=5 STEPS=200 bench/runFvpDamBreak.sh
 #   SPACINGS="0.001" SOLVERS=iccg VISCOUS="iccg jacobiCG" bench/runFvpDamBreak.sh
 #   SPACINGS="0.001" SOLVERS=iccg BLOCKS="1 2 4" THREADS="1 2" REPEAT=5 STEPS=100 bench/runFvpDamBreak.sh
+#   SPACINGS="0.001" SOLVERS=iccg DOMAINS="1 2" THREADS="1 2" REPEAT=5 STEPS=100 bench/runFvpDamBreak.sh
 #   SPACINGS="0.002 0.001" SOLVERS=iccg BLOCKS="1 2" ORDERING="particles bands" REPEAT=1 STEPS=100 bench/runFvpDamBreak.sh
 #   SPACINGS="0.002 0.001" SOLVERS=iccg REUSE="true false" PERF=1 REPEAT=5 STEPS=100 bench/runFvpDamBreak.sh
 #   SPACINGS="0.001 0.0005" SOLVERS="iccg boomerAMG" REUSE="true false" PERF=1 REPEAT=1 STEPS=20 bench/runFvpDamBreak.sh
@@ -28,6 +30,7 @@ SPACINGS=${SPACINGS:-"0.004 0.002 0.001"}
 SOLVERS=${SOLVERS:-"iccg jacobiCG cholmod"}
 VISCOUS=${VISCOUS:-"jacobiCG"}
 BLOCKS=${BLOCKS:-"1"}
+DOMAINS=${DOMAINS:-"1"}
 ORDERING=${ORDERING:-"bands"}
 REUSE=${REUSE:-"true"}
 PERF=${PERF:-0}
@@ -43,12 +46,14 @@ echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 for dl in $SPACINGS; do
     for solver in $SOLVERS; do
      for blocks in $([ "$solver" = iccg ] && echo "$BLOCKS" || echo 1); do
+     for domains in $([ "$solver" = iccg ] && echo "$DOMAINS" || echo 1); do
      for reuse in $([ "$solver" = iccg ] || [ "$solver" = boomerAMG ] && echo "$REUSE" || echo true); do
       for viscous in $VISCOUS; do
        for ordering in $ORDERING; do
             c="$work/case"
             entries=() label=$solver
             if [ "$blocks" != 1 ]; then entries+=("blocks: $blocks"); label="$label ($blocks blocks)"; fi
+            if [ "$domains" != 1 ]; then entries+=("domains: $domains"); label="$label ($domains domains)"; fi
             if [ "$reuse" != true ]; then
                 key=$([ "$solver" = iccg ] && echo reuseFactor || echo reuseHierarchy)
                 entries+=("$key: $reuse"); label="$label, new preconditioner per corrector"
@@ -105,6 +110,7 @@ PY
         done
        done
       done
+     done
      done
      done
     done

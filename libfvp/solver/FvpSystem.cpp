@@ -677,6 +677,8 @@ void FvpSystem::solveVelocity(double dt, double t, long stepIndex) {
     for (int d = 0; d < dim; ++d) {
         {
             auto scope = timedScope(timers_, "assembly");
+            const bool fvpParallel = useThreads(m);
+            FVP_OMP_PARALLEL_FOR
             for (int k = 0; k < m; ++k) {
                 const std::size_t i = at(velocityMap_.particle(k));
                 double r =
