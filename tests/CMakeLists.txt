@@ -14,7 +14,7 @@ gtest_discover_tests(unitTests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(support)
 foreach(sub install testSolver badInput verification regression reliability tutorials postProcess render
-            utilities fvp dem coupling stability fuzz bench)
+            utilities fvp dem coupling allocation stability fuzz bench)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
         add_subdirectory(${sub})
     endif()
