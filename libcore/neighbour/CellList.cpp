@@ -132,11 +132,10 @@ void CellList::build(std::span<const Vector> positions, double cellSize, const P
 
     // 3. Cell of every particle (independent per particle).
     const auto nl = static_cast<Label>(n);
-    const bool fvpParallel = useThreads(nl);
-    FVP_OMP_PARALLEL_FOR
-    for (Label i = 0; i < nl; ++i)
+    parallelFor(nl, useThreads(nl), [&](Label i) {
         cellOfParticle_[static_cast<std::size_t>(i)] =
             cellIndex(coordsOfPoint(positions[static_cast<std::size_t>(i)]));
+    });
 
     // 4. Counting sort by cell; the scatter walks particles in index order, so each cell's
     //    range is ascending. cellStart_[c] is used as the write cursor of cell c and shifted

@@ -266,13 +266,12 @@ void NeighbourList::build(const CellList& cells, std::span<const Vector> positio
     // contiguous run of memory whatever the particle order.
     Vector* const xs = sortedPositions_.data();
     std::uint8_t* const as = masked ? sortedActive_.data() : nullptr;
-    FVP_OMP_PARALLEL_FOR
-    for (Label k = 0; k < nl; ++k) {
+    parallelFor(nl, fvpParallel, [&](Label k) {
         const auto i = static_cast<std::size_t>(order[static_cast<std::size_t>(k)]);
         xs[k] = positions[i];
         if (as)
             as[k] = active[i] != 0 ? 1 : 0;
-    }
+    });
 
     // Passes 1 and 2, with the metric of the box: plain differences without periodic axes (the
     // original arithmetic, bitwise), minimum images with them.
@@ -285,8 +284,7 @@ void NeighbourList::build(const CellList& cells, std::span<const Vector> positio
         // Pass 1: count. Particles are visited in cell order (k) for locality; each writes only its
         // own count, so the result does not depend on the schedule. Branch-free: the particle
         // itself (r2 = 0) is counted and taken off at the end.
-        FVP_OMP_PARALLEL_FOR
-        for (Label k = 0; k < nl; ++k) {
+        parallelFor(nl, fvpParallel, [&](Label k) {
             const auto i = static_cast<std::size_t>(order[static_cast<std::size_t>(k)]);
             Label count = 0;
             if (!as || as[k]) {
@@ -312,7 +310,7 @@ void NeighbourList::build(const CellList& cells, std::span<const Vector> positio
                 --count;
             }
             offsets_[i + 1] = count;
-        }
+        });
 
         // Serial prefix sum (fixed order).
         Label maxCount = 0;
@@ -335,13 +333,12 @@ void NeighbourList::build(const CellList& cells, std::span<const Vector> positio
         double* const distances = hasDistances_ ? distances_.data() : nullptr;
         Vector* const separations = hasSeparations_ ? separations_.data() : nullptr;
         const Label* const orderData = order.data();
-        FVP_OMP_PARALLEL_FOR
-        for (Label k = 0; k < nl; ++k) {
+        parallelFor(nl, fvpParallel, [&](Label k) {
             const auto i = static_cast<std::size_t>(order[static_cast<std::size_t>(k)]);
             const Label begin = offsets_[i];
             const Label count = offsets_[i + 1] - begin;
             if (count == 0)
-                continue;
+                return;
             const Vector xi = xs[k];
             Label* const seg = indices + begin;
             Label* const cand = scratch_.data() + threadIndex() * stride;
@@ -384,7 +381,7 @@ void NeighbourList::build(const CellList& cells, std::span<const Vector> positio
                         separations[begin + p][d] = metric.component(xi, xj, d);
                 }
             }
-        }
+        });
     };
     if (box.any())
         countAndFill(periodicMetric);
@@ -432,8 +429,7 @@ void NeighbourList::filter(const NeighbourList& candidates, const PeriodicBox& b
     // The predicate, the distance and the separation are those of build(), evaluated on the
     // same values, and the candidates are ascending: the result is build()'s, bitwise.
     const auto countAndFill = [&](const auto& metric) {
-        FVP_OMP_PARALLEL_FOR
-        for (Label i = 0; i < nl; ++i) {
+        parallelFor(nl, fvpParallel, [&](Label i) {
             const auto iu = static_cast<std::size_t>(i);
             Label count = 0;
             if (!as || as[iu]) {
@@ -445,7 +441,7 @@ void NeighbourList::filter(const NeighbourList& candidates, const PeriodicBox& b
                         (!as || as[static_cast<std::size_t>(j)] != 0));
             }
             offsets_[iu + 1] = count;
-        }
+        });
         Label maxCount = 0;
         for (std::size_t i = 0; i < n; ++i) {
             maxCount = std::max(maxCount, offsets_[i + 1]);
@@ -457,12 +453,11 @@ void NeighbourList::filter(const NeighbourList& candidates, const PeriodicBox& b
         Label* const indices = indices_.data();
         double* const distances = hasDistances_ ? distances_.data() : nullptr;
         Vector* const separations = hasSeparations_ ? separations_.data() : nullptr;
-        FVP_OMP_PARALLEL_FOR
-        for (Label i = 0; i < nl; ++i) {
+        parallelFor(nl, fvpParallel, [&](Label i) {
             const auto iu = static_cast<std::size_t>(i);
             auto p = static_cast<std::size_t>(offsets_[iu]);
             if (offsets_[iu + 1] == offsets_[iu])
-                continue;
+                return;
             const Vector xi = positions[iu];
             for (const Label j : candidates.neighbours(i)) {
                 const Vector& xj = positions[static_cast<std::size_t>(j)];
@@ -477,7 +472,7 @@ void NeighbourList::filter(const NeighbourList& candidates, const PeriodicBox& b
                         separations[p][d] = metric.component(xi, xj, d);
                 ++p;
             }
-        }
+        });
     };
     if (box.any())
         countAndFill(periodicMetric);

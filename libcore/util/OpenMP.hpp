@@ -1,14 +1,22 @@
-// One place for the OpenMP loop pragma of libcore's particle loops. Each iteration writes only
-// its own outputs, so results are identical for any thread count. Small loops stay serial: a
-// parallel region costs microseconds (milliseconds on a loaded machine), more than the work.
+// One place for the OpenMP particle loops of the libraries. Each iteration writes only its own
+// outputs, so results are identical for any thread count. Small loops stay serial: a parallel
+// region costs microseconds (milliseconds on a loaded machine), more than the work.
 //
-//     const bool fvpParallel = useThreads(n);
-//     FVP_OMP_PARALLEL_FOR
-//     for (Label i = 0; i < n; ++i) ...
+//     parallelFor(n, useThreads(n), [&](Label i) { ... });   // `return` ends one iteration
+//
+// A serial loop does not enter a parallel region at all (not even one with if(false) or on one
+// thread): libgomp allocates the team of a region that runs on one thread and frees it at the
+// region's end, a heap allocation per loop and step (docs/performance.md, "Allocations in the
+// step"). Teams of several threads are kept from one region to the next.
 #pragma once
 
 #include <cstddef>
 #include <cstdlib>
+#include <type_traits>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace fvp {
 
@@ -44,11 +52,54 @@ inline bool useThreads(long iterations) {
     return iterations >= parallelLoopThreshold();
 }
 
-} // namespace fvp
-
+/// Whether a loop that may run on threads (`parallel`, from useThreads) enters a parallel region:
+/// only when there is more than one thread to run it (OMP_NUM_THREADS, omp_set_num_threads).
+inline bool enterParallelRegion(bool parallel) {
 #ifdef _OPENMP
-#include <omp.h>
-#define FVP_OMP_PARALLEL_FOR _Pragma("omp parallel for schedule(static) if(fvpParallel)")
+    return parallel && omp_get_max_threads() > 1;
 #else
-#define FVP_OMP_PARALLEL_FOR
+    (void)parallel;
+    return false;
 #endif
+}
+
+/// for (Index i = 0; i < n; ++i) body(i): on the OpenMP threads (static schedule) when
+/// `parallel` and there are several, else on the calling thread outside any parallel region
+/// (see above).
+template <class Index, class Body> void parallelFor(Index n, bool parallel, const Body& body) {
+#ifdef _OPENMP
+    if (enterParallelRegion(parallel)) {
+#pragma omp parallel for schedule(static)
+        for (Index i = 0; i < n; ++i)
+            body(i);
+        return;
+    }
+#else
+    (void)parallel;
+#endif
+    for (Index i = 0; i < n; ++i)
+        body(i);
+}
+
+/// The sum of body(i) over i = 0 .. n-1, as parallelFor. Integers only: their sum does not depend
+/// on the order, so neither does the result on the thread count.
+template <class T, class Index, class Body>
+T parallelSum(Index n, bool parallel, const Body& body) {
+    static_assert(std::is_integral_v<T>, "a floating-point sum would depend on the thread count");
+    T sum = 0;
+#ifdef _OPENMP
+    if (enterParallelRegion(parallel)) {
+#pragma omp parallel for schedule(static) reduction(+ : sum)
+        for (Index i = 0; i < n; ++i)
+            sum += body(i);
+        return sum;
+    }
+#else
+    (void)parallel;
+#endif
+    for (Index i = 0; i < n; ++i)
+        sum += body(i);
+    return sum;
+}
+
+} // namespace fvp

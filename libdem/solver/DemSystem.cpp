@@ -37,12 +37,14 @@ double touchFraction(const ContactHistory& h, double overlap, double vn, double 
     return std::min(1.0, overlap / (vn * dt));
 }
 
-/// max over k of body(k), k = 0..n-1, with OpenMP threads when `parallel`. The serial branch
-/// does not enter a parallel region at all: for small systems the fork/join would cost more
-/// than the work. Each body(k) only writes its own slots, so the result is the same either way.
+/// max over k of body(k), k = 0..n-1, with OpenMP threads when `parallel` (and there are
+/// several). The serial branch does not enter a parallel region at all: for small systems the
+/// fork/join would cost more than the work, and a region on one thread allocates its team
+/// (libcore/util/OpenMP.hpp). Each body(k) only writes its own slots, so the result is the same
+/// either way.
 template <class Body> double maxOver(std::int64_t n, bool parallel, const Body& body) {
     double m = 0.0;
-    if (parallel) {
+    if (enterParallelRegion(parallel)) {
 #pragma omp parallel for schedule(static) reduction(max : m)
         for (std::int64_t k = 0; k < n; ++k)
             m = std::max(m, body(k));

@@ -133,11 +133,11 @@ bool Iccg::factorise(double alpha) {
     failedInBlock_.assign(nBlocks, -1);
     // Blocks touch disjoint rows and columns of val_, invDiag_, mark_ and pos_.
     const bool fvpParallel = nBlocks > 1 && useThreads(static_cast<long>(invDiag_.size()));
-    FVP_OMP_PARALLEL_FOR
-    for (long b = 0; b < static_cast<long>(nBlocks); ++b)
+    parallelFor(static_cast<long>(nBlocks), fvpParallel, [&](long b) {
         failedInBlock_[static_cast<std::size_t>(b)] =
             factoriseRows(alpha, static_cast<std::size_t>(blockStart_[static_cast<std::size_t>(b)]),
                           static_cast<std::size_t>(blockStart_[static_cast<std::size_t>(b) + 1]));
+    });
     failedRow_ = -1;
     for (const long row : failedInBlock_) // the first failure in row order
         if (row >= 0) {
@@ -183,10 +183,10 @@ void Iccg::Ic0::apply(const DenseVector& r, DenseVector& z) const {
     const auto& start = s_.blockStart_;
     const std::size_t nBlocks = start.size() - 1;
     const bool fvpParallel = nBlocks > 1 && useThreads(static_cast<long>(s_.invDiag_.size()));
-    FVP_OMP_PARALLEL_FOR
-    for (long b = 0; b < static_cast<long>(nBlocks); ++b)
+    parallelFor(static_cast<long>(nBlocks), fvpParallel, [&](long b) {
         substitute(r, z, static_cast<std::size_t>(start[static_cast<std::size_t>(b)]),
                    static_cast<std::size_t>(start[static_cast<std::size_t>(b) + 1]));
+    });
 }
 
 void Iccg::Ic0::substitute(const DenseVector& r, DenseVector& z, std::size_t first,

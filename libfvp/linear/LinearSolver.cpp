@@ -168,13 +168,12 @@ void multiply(const SparseMatrix& A, const DenseVector& x, DenseVector& y) {
     const double* in = x.data();
     double* out = y.data();
     const bool fvpParallel = useThreads(static_cast<long>(n));
-    FVP_OMP_PARALLEL_FOR
-    for (Eigen::Index i = 0; i < n; ++i) {
+    parallelFor(n, fvpParallel, [&](Eigen::Index i) {
         double s = 0.0;
         for (auto p = outer[i]; p < outer[i + 1]; ++p)
             s += v[p] * in[inner[p]];
         out[i] = s;
-    }
+    });
 }
 
 double residual(const SparseMatrix& A, const DenseVector& b, const DenseVector& x, DenseVector& r) {
@@ -225,11 +224,10 @@ LinearSolveReport preconditionedCg(const SparseMatrix& A, const DenseVector& b, 
             if (!(pq > 0.0) || !std::isfinite(pq))
                 break; // A is not positive definite along p
             const double alpha = rz / pq;
-            FVP_OMP_PARALLEL_FOR
-            for (Eigen::Index i = 0; i < n; ++i) {
+            parallelFor(n, fvpParallel, [&](Eigen::Index i) {
                 x[i] += alpha * p[i];
                 r[i] -= alpha * q[i];
-            }
+            });
             ++it;
             rNorm = norm(r);
             rIsTrue = false;
@@ -250,9 +248,7 @@ LinearSolveReport preconditionedCg(const SparseMatrix& A, const DenseVector& b, 
             const double rzNew = dot(r, z);
             const double beta = rzNew / rz;
             rz = rzNew;
-            FVP_OMP_PARALLEL_FOR
-            for (Eigen::Index i = 0; i < n; ++i)
-                p[i] = z[i] + beta * p[i];
+            parallelFor(n, fvpParallel, [&](Eigen::Index i) { p[i] = z[i] + beta * p[i]; });
         }
     }
     if (!rIsTrue)

@@ -69,13 +69,11 @@ Label gradientLoop(const Stencil& s, const OperatorCoefficients& c, std::span<co
     const Lists l(s);
     const Members in(s, Sum::Pressure);
     const Label n = s.size();
-    Label fallbacks = 0;
-    // Integer counts add associatively: the reduction is thread-count independent.
-#pragma omp parallel for schedule(static) reduction(+ : fallbacks) if (useThreads(n))
-    for (Label i = 0; i < n; ++i) {
+    // Integer counts add associatively: the sum is thread-count independent.
+    return parallelSum<Label>(n, useThreads(n), [&](Label i) -> Label {
         if (!in(i)) {
             out[at(i)] = Vector::Zero();
-            continue;
+            return 0;
         }
         const double phiI = phi[at(i)];
         double ref = phiI;
@@ -114,13 +112,13 @@ Label gradientLoop(const Stencil& s, const OperatorCoefficients& c, std::span<co
                 // Truncated stencil (free surface, wall with dummy excluded): B_i is near
                 // singular and its inverse would amplify noise; METHOD §12 falls back to diff.
                 out[at(i)] = (sign * c.gradient) * sum;
-                ++fallbacks;
+                return 1;
             }
         } else {
             out[at(i)] = (sign * c.gradient) * sum;
         }
-    }
-    return fallbacks;
+        return 0;
+    });
 }
 
 template <class PairFactor>
@@ -166,9 +164,8 @@ void pairWeights(const Kernel& kernel, const NeighbourList& neighbours, std::spa
     checkSize(w, neighbours.totalPairs(), "the pair-weight array");
     const std::span<const double> r = neighbours.distances();
     const auto pairs = static_cast<Label>(r.size());
-#pragma omp parallel for schedule(static) if (useThreads(pairs / 40))
-    for (Label k = 0; k < pairs; ++k)
-        w[at(k)] = kernel.weight(r[at(k)]);
+    parallelFor(pairs, useThreads(pairs / 40),
+                [&](Label k) { w[at(k)] = kernel.weight(r[at(k)]); });
 }
 
 void numberDensity(const Stencil& s, std::span<double> n) {
@@ -176,15 +173,14 @@ void numberDensity(const Stencil& s, std::span<double> n) {
     checkSize(n, np, "the number-density array");
     const Lists l(s);
     const Members in(s, Sum::NumberDensity);
-#pragma omp parallel for schedule(static) if (useThreads(np))
-    for (Label i = 0; i < np; ++i) {
+    parallelFor(np, useThreads(np), [&](Label i) {
         double sum = 0.0;
         if (in(i))
             for (std::size_t k = l.begin(i); k < l.end(i); ++k)
                 if (in(l.indices[k]))
                     sum += l.weights[k];
         n[at(i)] = sum;
-    }
+    });
 }
 
 GradientStats gradient(const Stencil& s, const OperatorCoefficients& c, GradientForm form,
@@ -219,8 +215,7 @@ void divergence(const Stencil& s, const OperatorCoefficients& c, std::span<const
     checkSize(div, n, "the divergence array");
     const Lists l(s);
     const Members in(s, Sum::Pressure);
-#pragma omp parallel for schedule(static) if (useThreads(n))
-    for (Label i = 0; i < n; ++i) {
+    parallelFor(n, useThreads(n), [&](Label i) {
         double sum = 0.0;
         if (in(i)) {
             const Vector& uI = u[at(i)];
@@ -231,7 +226,7 @@ void divergence(const Stencil& s, const OperatorCoefficients& c, std::span<const
             }
         }
         div[at(i)] = c.gradient * sum;
-    }
+    });
 }
 
 void laplacian(const Stencil& s, const OperatorCoefficients& c, Sum set,
@@ -241,8 +236,7 @@ void laplacian(const Stencil& s, const OperatorCoefficients& c, Sum set,
     checkSize(lap, n, "the Laplacian array");
     const Lists l(s);
     const Members in(s, set);
-#pragma omp parallel for schedule(static) if (useThreads(n))
-    for (Label i = 0; i < n; ++i) {
+    parallelFor(n, useThreads(n), [&](Label i) {
         double sum = 0.0;
         if (in(i)) {
             const double phiI = phi[at(i)];
@@ -253,7 +247,7 @@ void laplacian(const Stencil& s, const OperatorCoefficients& c, Sum set,
             }
         }
         lap[at(i)] = c.laplacian * sum;
-    }
+    });
 }
 
 void ppeCoefficients(const Stencil& s, const OperatorCoefficients& c, std::span<const double> rho,
@@ -263,15 +257,14 @@ void ppeCoefficients(const Stencil& s, const OperatorCoefficients& c, std::span<
     checkSize(a, s.neighbours().totalPairs(), "the PPE coefficient array");
     const Lists l(s);
     const Members in(s, Sum::Pressure);
-#pragma omp parallel for schedule(static) if (useThreads(n))
-    for (Label i = 0; i < n; ++i) {
+    parallelFor(n, useThreads(n), [&](Label i) {
         const bool inI = in(i);
         for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
             const Label j = l.indices[k];
             a[k] = inI && in(j) ? pair::ppeCoefficient(c, l.geometry(k, c), rho[at(i)], rho[at(j)])
                                 : 0.0;
         }
-    }
+    });
 }
 
 void ppeOperator(const Stencil& s, const OperatorCoefficients& c, std::span<const double> rho,
@@ -282,8 +275,7 @@ void ppeOperator(const Stencil& s, const OperatorCoefficients& c, std::span<cons
     checkSize(out, n, "the PPE operator array");
     const Lists l(s);
     const Members in(s, Sum::Pressure);
-#pragma omp parallel for schedule(static) if (useThreads(n))
-    for (Label i = 0; i < n; ++i) {
+    parallelFor(n, useThreads(n), [&](Label i) {
         double sum = 0.0;
         if (in(i)) {
             for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
@@ -294,7 +286,7 @@ void ppeOperator(const Stencil& s, const OperatorCoefficients& c, std::span<cons
             }
         }
         out[at(i)] = sum;
-    }
+    });
 }
 
 void viscousCoefficients(const Stencil& s, const OperatorCoefficients& c, WallSlip slip,
@@ -305,8 +297,7 @@ void viscousCoefficients(const Stencil& s, const OperatorCoefficients& c, WallSl
     const Sum set = viscousSum(slip);
     const Lists l(s);
     const Members in(s, set);
-#pragma omp parallel for schedule(static) if (useThreads(n))
-    for (Label i = 0; i < n; ++i) {
+    parallelFor(n, useThreads(n), [&](Label i) {
         const bool inI = in(i);
         for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
             const Label j = l.indices[k];
@@ -314,7 +305,7 @@ void viscousCoefficients(const Stencil& s, const OperatorCoefficients& c, WallSl
                          ? pair::viscousCoefficient(c, l.geometry(k, c), mu[at(i)], mu[at(j)])
                          : 0.0;
         }
-    }
+    });
 }
 
 void viscousTerm(const Stencil& s, const OperatorCoefficients& c, WallSlip slip,
@@ -326,8 +317,7 @@ void viscousTerm(const Stencil& s, const OperatorCoefficients& c, WallSlip slip,
     const Sum set = viscousSum(slip);
     const Lists l(s);
     const Members in(s, set);
-#pragma omp parallel for schedule(static) if (useThreads(n))
-    for (Label i = 0; i < n; ++i) {
+    parallelFor(n, useThreads(n), [&](Label i) {
         Vector sum = Vector::Zero();
         if (in(i)) {
             const Vector& uI = u[at(i)];
@@ -339,7 +329,7 @@ void viscousTerm(const Stencil& s, const OperatorCoefficients& c, WallSlip slip,
             }
         }
         out[at(i)] = sum;
-    }
+    });
 }
 
 void numberDensityRate(const Stencil& s, const Kernel& kernel, const OperatorCoefficients& c,
@@ -349,8 +339,7 @@ void numberDensityRate(const Stencil& s, const Kernel& kernel, const OperatorCoe
     checkSize(rate, n, "the number-density-rate array");
     const Lists l(s);
     const Members in(s, Sum::NumberDensity);
-#pragma omp parallel for schedule(static) if (useThreads(n))
-    for (Label i = 0; i < n; ++i) {
+    parallelFor(n, useThreads(n), [&](Label i) {
         double sum = 0.0;
         if (in(i)) {
             const Vector& uI = u[at(i)];
@@ -362,7 +351,7 @@ void numberDensityRate(const Stencil& s, const Kernel& kernel, const OperatorCoe
             }
         }
         rate[at(i)] = sum;
-    }
+    });
 }
 
 } // namespace ops

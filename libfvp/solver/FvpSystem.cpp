@@ -53,8 +53,7 @@ void numberDensityOver(const NeighbourList& nl, std::span<const std::int32_t> ty
     const auto offsets = nl.offsets();
     const auto idx = nl.indices();
     const bool fvpParallel = useThreads(static_cast<long>(n));
-    FVP_OMP_PARALLEL_FOR
-    for (std::size_t i = 0; i < n; ++i) {
+    parallelFor(n, fvpParallel, [&](std::size_t i) {
         double s = 0.0;
         if (enters(Sum::NumberDensity, type[i]))
             for (Label q = offsets[i]; q < offsets[i + 1]; ++q) {
@@ -63,7 +62,7 @@ void numberDensityOver(const NeighbourList& nl, std::span<const std::int32_t> ty
                     s += kernel.weight(box.minimumImage(x[j] - x[i]).norm());
             }
         out[i] = s;
-    }
+    });
 }
 
 } // namespace
@@ -357,12 +356,11 @@ void FvpSystem::detectSurface() {
     const auto sep = neighbours().separations();
     const double dl = constants_.spacing;
     const bool fvpParallel = useThreads(static_cast<long>(n));
-    FVP_OMP_PARALLEL_FOR
-    for (std::size_t i = 0; i < n; ++i) {
+    parallelFor(n, fvpParallel, [&](std::size_t i) {
         const std::int32_t t = f_->type[i];
         if (!enters(Sum::Pressure, t)) {
             surface_[i] = 0;
-            continue;
+            return;
         }
         bool flagged = nDetect[i] < settings_.beta * n0s;
         if (flagged && settings_.neighbourRatio > 0) {
@@ -385,7 +383,7 @@ void FvpSystem::detectSurface() {
             flagged = sw <= 0.0 || m.norm() / sw > settings_.centroidShift * dl;
         }
         surface_[i] = flagged ? 1 : 0;
-    }
+    });
     Label count = 0;
     for (std::size_t i = 0; i < n; ++i)
         count += surface_[i];

@@ -75,14 +75,13 @@ void assembleSymmetric(const NeighbourList& nl, const UnknownMap& map, std::span
     const auto indices = nl.indices();
     std::vector<int> counts(static_cast<std::size_t>(m) + 1, 0);
     const bool fvpParallel = useThreads(m);
-    FVP_OMP_PARALLEL_FOR
-    for (int r = 0; r < m; ++r) {
+    parallelFor(m, fvpParallel, [&](int r) {
         const Label i = map.particle(r);
         int c = 1; // the diagonal
         for (Label q = offsets[at(i)]; q < offsets[at(i) + 1]; ++q)
             c += (map.index(indices[at(q)]) >= 0 && k[at(q)] != 0.0) ? 1 : 0;
         counts[static_cast<std::size_t>(r) + 1] = c;
-    }
+    });
     for (int r = 0; r < m; ++r)
         counts[static_cast<std::size_t>(r) + 1] += counts[static_cast<std::size_t>(r)];
     const int nnz = counts[static_cast<std::size_t>(m)];
@@ -94,8 +93,7 @@ void assembleSymmetric(const NeighbourList& nl, const UnknownMap& map, std::span
     double* value = A.valuePtr();
     for (int r = 0; r <= m; ++r)
         outer[r] = counts[static_cast<std::size_t>(r)];
-    FVP_OMP_PARALLEL_FOR
-    for (int r = 0; r < m; ++r) {
+    parallelFor(m, fvpParallel, [&](int r) {
         const Label i = map.particle(r);
         const int first = outer[r];
         int pos = first;
@@ -126,7 +124,7 @@ void assembleSymmetric(const NeighbourList& nl, const UnknownMap& map, std::span
             inner[b] = c;
             value[b] = v;
         }
-    }
+    });
 }
 
 } // namespace fvp
