@@ -286,18 +286,28 @@ RunResult runCase(const DriverOptions& options, std::ostream& log) {
     removeTimeDirectoryLeftovers(runCase.dir());
     removeTimeDirectoryLeftovers(runCase.dir() / lastGoodDirectory);
 
+    // Kept over the steps, so that the loop itself allocates nothing but the last good state
+    // (docs/performance.md, "Allocations in the step").
     LastGood lastGood;
+    lastGood.info.application = options.application;
+    std::vector<double> targets;
+    targets.reserve(functions.size());
+    RunState stepState = runState(false);
     log << fmt::format("\nStarting time loop (endTime {} s)\n", time.endTime());
     while (time.running()) {
         {
+            // The state at the start of the step, for the crash directory: a StateWriter of the
+            // whole state, which allocates its entries (the only allocation of the loop).
             auto t = timers.scope("lastGood");
             lastGood.state = StateWriter();
             time.writeState(lastGood.state);
             module->writeState(lastGood.state);
-            lastGood.info =
-                TimeInfo{options.application, {}, time.value(), time.timeIndex(), time.deltaT()};
+            lastGood.info.name.clear();
+            lastGood.info.value = time.value();
+            lastGood.info.index = time.timeIndex();
+            lastGood.info.deltaT = time.deltaT();
         }
-        std::vector<double> targets;
+        targets.clear();
         for (const auto& f : functions)
             targets.push_back(f->nextTargetTime(time.value()));
         const double dt = time.nextDeltaT(module->maxDeltaT(), targets);
@@ -332,8 +342,12 @@ RunResult runCase(const DriverOptions& options, std::ostream& log) {
 
         {
             auto t = timers.scope("functionObjects");
+            stepState.time = time.value();
+            stepState.timeIndex = time.timeIndex();
+            stepState.deltaT = time.deltaT();
+            stepState.writeTime = time.writeTime();
             for (auto& f : functions)
-                f->update(runState(time.writeTime()));
+                f->update(stepState);
         }
         if (time.writeTime())
             writeNow();

@@ -157,19 +157,21 @@ double Time::nextDeltaT(double moduleMaxDeltaT, const std::vector<double>& targe
 
     // Land exactly on write times and function-object targets with equal steps no longer
     // than dt (OpenFOAM's rule). endTime only clips the last step, so that a run ending at a
-    // write time and restarted follows the unbroken run's steps exactly.
-    std::vector<double> stops(targets);
-    stops.push_back(nextWriteTime());
-    for (double target : stops) {
+    // write time and restarted follows the unbroken run's steps exactly. The targets, then the
+    // next write time (no copy of the list: the step allocates nothing).
+    const auto landOn = [&](double target) {
         const double remaining = target - value_;
         if (!(remaining > 0) || target >= great)
-            continue;
+            return;
         const double nSteps = remaining / dt;
         if (nSteps < 1.0 + 1e-9)
             dt = remaining;
         else if (adjust_)
             dt = std::min(dt, remaining / std::ceil(nSteps - 1e-6));
-    }
+    };
+    for (const double target : targets)
+        landOn(target);
+    landOn(nextWriteTime());
     const double toEnd = endTime_ - value_;
     if (toEnd > 0 && toEnd < dt * (1.0 + 1e-9))
         dt = toEnd;

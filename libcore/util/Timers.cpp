@@ -7,11 +7,11 @@
 
 namespace fvp {
 
-std::size_t Timers::slot(const std::string& name) {
+std::size_t Timers::slot(std::string_view name) {
     auto it = std::find(names_.begin(), names_.end(), name);
     if (it != names_.end())
         return static_cast<std::size_t>(it - names_.begin());
-    names_.push_back(name);
+    names_.emplace_back(name);
     seconds_.push_back(0.0);
     calls_.push_back(0);
     return names_.size() - 1;
@@ -22,12 +22,12 @@ void Timers::add(std::size_t slot, Clock::duration d) {
     ++calls_[slot];
 }
 
-double Timers::seconds(const std::string& name) const {
+double Timers::seconds(std::string_view name) const {
     auto it = std::find(names_.begin(), names_.end(), name);
     return it == names_.end() ? 0.0 : seconds_[static_cast<std::size_t>(it - names_.begin())];
 }
 
-double Timers::calls(const std::string& name) const {
+double Timers::calls(std::string_view name) const {
     auto it = std::find(names_.begin(), names_.end(), name);
     return it == names_.end()
                ? 0.0

@@ -1,10 +1,15 @@
 // Named wall-clock timers for the profile printed at the end of every run.
+//
+// A name is looked up as a std::string_view (a string literal, a std::string): finding an
+// existing timer allocates nothing, so timedScope(timers, "assembly") may sit inside the time
+// step (docs/performance.md, "Allocations in the step"). Only the first use of a name stores it.
 #pragma once
 
 #include <chrono>
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace fvp {
@@ -29,13 +34,13 @@ public:
     };
 
     /// Index of a named timer (created on first use; order of first use is the print order).
-    std::size_t slot(const std::string& name);
-    Scope scope(const std::string& name) { return Scope(*this, slot(name)); }
+    std::size_t slot(std::string_view name);
+    Scope scope(std::string_view name) { return Scope(*this, slot(name)); }
     Scope scope(std::size_t slot) { return Scope(*this, slot); }
 
     void add(std::size_t slot, Clock::duration d);
-    double seconds(const std::string& name) const;
-    double calls(const std::string& name) const;
+    double seconds(std::string_view name) const;
+    double calls(std::string_view name) const;
     const std::vector<std::string>& names() const { return names_; }
 
     /// Table: name, seconds, % of `totalSeconds`, calls; plus "other" for the remainder.

@@ -87,6 +87,12 @@ TEST(AllocationCounter, CountsAllocationsInsideTheSharedLibraries) {
         timers.slot("a timer name longer than the small-string buffer");
         EXPECT_GE(scope.counts().operatorNew, 3) << scope.counts();
     }
+    // A second lookup of the same name finds it: nothing allocated.
+    {
+        const AllocationScope scope;
+        timers.slot("a timer name longer than the small-string buffer");
+        EXPECT_EQ(scope.counts().total(), 0) << scope.counts();
+    }
     // libfvp: assembling into an Eigen SparseMatrix (Eigen code inlined into libfvp) allocates
     // the column starts with malloc and the entries with new[].
     const std::vector<Vector> x{Vector(0.0, 0.0), Vector(1.0, 0.0), Vector(2.0, 0.0)};
