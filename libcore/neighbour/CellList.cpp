@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "libcore/util/OpenMP.hpp"
+#include "libcore/util/WorkArrays.hpp"
 
 namespace fvp {
 
@@ -141,7 +142,7 @@ void CellList::build(std::span<const Vector> positions, double cellSize, const P
     //    range is ascending. cellStart_[c] is used as the write cursor of cell c and shifted
     //    back afterwards.
     const auto nc = static_cast<std::size_t>(numCells_);
-    cellStart_.assign(nc + 1, 0);
+    assignWithSlack(cellStart_, nc + 1, Label{0});
     for (std::size_t i = 0; i < n; ++i)
         ++cellStart_[static_cast<std::size_t>(cellOfParticle_[i]) + 1];
     for (std::size_t c = 0; c < nc; ++c)

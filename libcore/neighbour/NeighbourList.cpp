@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "libcore/util/OpenMP.hpp"
+#include "libcore/util/WorkArrays.hpp"
 
 namespace fvp {
 
@@ -326,7 +327,7 @@ void NeighbourList::build(const CellList& cells, std::span<const Vector> positio
         // Per-thread scratch for the cell-order positions m of one particle's neighbours.
         const auto stride = static_cast<std::size_t>(maxCount);
         if (scratch_.size() < maxThreads() * stride)
-            scratch_.resize(maxThreads() * stride);
+            resizeWithSlack(scratch_, maxThreads() * stride);
 
         // Pass 2: fill, sort each particle's neighbours, then store the geometry.
         Label* const indices = indices_.data();

@@ -197,8 +197,8 @@ struct BoomerAmg::Impl {
 
     std::vector<HYPRE_Int> ncols, offd;
     std::vector<HYPRE_BigInt> index, cols;
-    DenseVector r;
-    DenseVector diagonal; ///< of the last matrix (checked > 0)
+    std::vector<double> r;
+    std::vector<double> diagonal; ///< of the last matrix (checked > 0)
     int levels = 0;
     double complexity = 0.0;
 
@@ -368,8 +368,8 @@ void check(HYPRE_Int code, const char* call, const std::string& solver) {
 
 } // namespace
 
-void BoomerAmg::setMatrix(const SparseMatrix& A) {
-    A_ = nullptr;
+void BoomerAmg::doSetMatrix(const SparseMatrixView& A) {
+    A_.reset();
     reused_ = false;
     Impl& m = *impl_;
     m.destroySolvers();
@@ -383,7 +383,7 @@ void BoomerAmg::setMatrix(const SparseMatrix& A) {
     linear::positiveDiagonal(A, name(), m.diagonal);
     if (n == 0) {
         countSetup();
-        A_ = &A;
+        A_.emplace(A);
         return;
     }
     FVP_CHECK(n <= static_cast<Eigen::Index>(std::numeric_limits<HYPRE_Int>::max()),
@@ -496,21 +496,21 @@ void BoomerAmg::setMatrix(const SparseMatrix& A) {
                                     hypre_CSRMatrixNumNonzeros(hypre_ParCSRMatrixOffd(levelA[l])));
     m.complexity = A.nonZeros() > 0 ? nnz / static_cast<double>(A.nonZeros()) : 0.0;
     countSetup();
-    A_ = &A;
+    A_.emplace(A);
 }
 
-void BoomerAmg::updateMatrix(const SparseMatrix& A) {
+void BoomerAmg::doUpdateMatrix(const SparseMatrixView& A) {
     const Impl& m = *impl_;
-    if (!reuseHierarchy_ || A_ == nullptr || m.amg == nullptr ||
+    if (!reuseHierarchy_ || !A_ || m.amg == nullptr ||
         static_cast<HYPRE_BigInt>(A.rows()) != m.vectorSize) {
-        setMatrix(A);
+        doSetMatrix(A);
         return;
     }
-    A_ = nullptr;
+    A_.reset();
     linear::checkMatrix(A, name());
     linear::requireFinite(A, name());
     linear::positiveDiagonal(A, name(), impl_->diagonal);
-    A_ = &A;
+    A_.emplace(A);
     reused_ = true;
 }
 
@@ -523,7 +523,7 @@ public:
            HYPRE_IJVector ijZ, HYPRE_ParVector z, const std::vector<HYPRE_BigInt>& index,
            const std::string& solver)
         : amg_(amg), A_(A), ijR_(ijR), r_(r), ijZ_(ijZ), z_(z), index_(index), solver_(solver) {}
-    void apply(const DenseVector& r, DenseVector& z) const override {
+    void apply(const VectorView& r, MutableVectorView z) const override {
         const auto n = static_cast<HYPRE_Int>(r.size());
         z.setZero();
         check(HYPRE_IJVectorSetValues(ijR_, n, index_.data(), r.data()), "HYPRE_IJVectorSetValues",
@@ -551,7 +551,7 @@ private:
 };
 } // namespace
 
-LinearSolveReport BoomerAmg::solve(const DenseVector& b, DenseVector& x) {
+LinearSolveReport BoomerAmg::doSolve(const VectorView& b, MutableVectorView x) {
     linear::prepareSolve(A_, b, x, name());
     LinearSolveReport report;
     double bNorm = 0.0;
@@ -566,7 +566,8 @@ LinearSolveReport BoomerAmg::solve(const DenseVector& b, DenseVector& x) {
                                         controls_.maxIterations, work_);
     }
     const auto hn = static_cast<HYPRE_Int>(n);
-    double residual = linear::residual(*A_, b, x, m.r) / bNorm;
+    auto r = linear::mapResized(m.r, static_cast<std::size_t>(n));
+    double residual = linear::residual(*A_, b, x, r) / bNorm;
     long iterations = 0;
     // Warm start: a guess that meets the tolerance is the answer (0 iterations). Then hypre's
     // PCG; once more from its x if our true residual misses the tolerance its test accepted.
@@ -588,7 +589,7 @@ LinearSolveReport BoomerAmg::solve(const DenseVector& b, DenseVector& x) {
         check(HYPRE_IJVectorGetValues(m.ijX, hn, m.index.data(), x.data()),
               "HYPRE_IJVectorGetValues", name());
         iterations += done;
-        residual = linear::residual(*A_, b, x, m.r) / bNorm;
+        residual = linear::residual(*A_, b, x, r) / bNorm;
         if (!converged || done == 0)
             break; // iteration limit, breakdown (A or M not positive definite) or NaN
     }

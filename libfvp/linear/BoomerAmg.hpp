@@ -48,6 +48,12 @@
 //   after the last solver is destroyed), MPI only if it was initialised here. A program that
 //   initialises MPI itself keeps it; the solver then works on MPI_COMM_SELF of each rank.
 //
+//   Allocation: hypre allocates in every setMatrix (its IJ matrix, the hierarchy: about 500
+//   blocks for 900 unknowns) and in every solve (its PCG and V-cycles: about 300 blocks); the
+//   wrapper's own arrays keep their capacity. A step with boomerAMG therefore allocates in its
+//   pressure solves (docs/performance.md, "Allocations in the step"; counted by
+//   tests/allocation/test_solverAllocations.cpp).
+//
 //   Cost: the setup (strength, coarsening, P, P^T A P on every level) costs some tens of
 //   products with A (operator complexity sum_l nnz(A_l) / nnz(A) ~ 1.3 on the dam-break PPE
 //   with the defaults); one iteration is a product with A and one V-cycle (~ 3-4 products);
@@ -113,11 +119,6 @@ public:
     explicit BoomerAmg(const ModelChoice& choice);
     ~BoomerAmg() override;
 
-    void setMatrix(const SparseMatrix& A) override;
-    /// With reuseHierarchy and A of the last setMatrix's size: keep the hierarchy (see above);
-    /// else setMatrix(A).
-    void updateMatrix(const SparseMatrix& A) override;
-    LinearSolveReport solve(const DenseVector& b, DenseVector& x) override;
     double tolerance() const override { return controls_.tolerance; }
     long maxIterations() const { return controls_.maxIterations; }
 
@@ -127,9 +128,15 @@ public:
     double operatorComplexity() const;
 
 private:
+    void doSetMatrix(const SparseMatrixView& A) override;
+    /// With reuseHierarchy and A of the last setMatrix's size: keep the hierarchy (see above);
+    /// else setMatrix(A).
+    void doUpdateMatrix(const SparseMatrixView& A) override;
+    LinearSolveReport doSolve(const VectorView& b, MutableVectorView x) override;
+
     struct Impl; // hypre's and MPI's types stay out of this installed header
     linear::SolverControls controls_;
-    const SparseMatrix* A_ = nullptr;
+    std::optional<SparseMatrixView> A_;
     std::unique_ptr<Impl> impl_;
     bool reuseHierarchy_ = true; ///< the 'reuseHierarchy' parameter
     bool reused_ = false;        ///< A_ is not the matrix the hierarchy was built from

@@ -7,16 +7,64 @@
 
 #include <algorithm>
 #include <cstring>
+#include <type_traits>
 #include <vector>
 
 namespace fvp::linearSolvers {
 
 namespace {
 
-/// Eigen's supernodal LL^T with access to CHOLMOD's factor (failed column, permutation).
+/// Eigen's supernodal LL^T with access to CHOLMOD's factor (failed column, permutation), and
+/// its analyzePattern and factorize on a view of the arrays (Eigen's take a SparseMatrix): the
+/// same CHOLMOD calls on the same cholmod_sparse (Eigen's viewAsCholmod of the lower triangle).
 class SupernodalLlt final : public Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> {
 public:
     cholmod_factor* factor() const { return this->m_cholmodFactor; }
+
+    void analyzeView(const SparseMatrixView& A) {
+        if (this->m_cholmodFactor) {
+            cholmod_free_factor(&this->m_cholmodFactor, &this->cholmod());
+            this->m_cholmodFactor = nullptr;
+        }
+        cholmod_sparse a = lowerView(A);
+        this->m_cholmodFactor = cholmod_analyze(&a, &this->cholmod());
+        this->m_isInitialized = true;
+        this->m_info = Eigen::Success;
+        this->m_analysisIsOk = true;
+        this->m_factorizationIsOk = false;
+    }
+
+    void factorizeView(const SparseMatrixView& A) {
+        cholmod_sparse a = lowerView(A);
+        cholmod_factorize_p(&a, this->m_shiftOffset, nullptr, 0, this->m_cholmodFactor,
+                            &this->cholmod());
+        this->m_info = this->m_cholmodFactor->minor == this->m_cholmodFactor->n
+                           ? Eigen::Success
+                           : Eigen::NumericalIssue;
+        this->m_factorizationIsOk = true;
+    }
+
+private:
+    static cholmod_sparse lowerView(const SparseMatrixView& A) {
+        static_assert(std::is_same_v<SparseMatrix::StorageIndex, int>, "CHOLMOD_INT indices");
+        cholmod_sparse a;
+        std::memset(&a, 0, sizeof(a));
+        a.nrow = static_cast<std::size_t>(A.rows());
+        a.ncol = static_cast<std::size_t>(A.cols());
+        a.nzmax = static_cast<std::size_t>(A.nonZeros());
+        a.p = const_cast<int*>(A.outerIndexPtr()); // read only
+        a.i = const_cast<int*>(A.innerIndexPtr());
+        a.x = const_cast<double*>(A.valuePtr());
+        a.z = nullptr;
+        a.sorted = 1;
+        a.packed = 1;
+        a.nz = nullptr;
+        a.stype = -1; // the lower triangle
+        a.itype = CHOLMOD_INT;
+        a.xtype = CHOLMOD_REAL;
+        a.dtype = CHOLMOD_DOUBLE;
+        return a;
+    }
 };
 
 } // namespace
@@ -29,7 +77,7 @@ struct Cholmod::Impl {
     cholmod_dense* X = nullptr;                           ///< solution, reused
     cholmod_dense* Y = nullptr;                           ///< workspace, reused
     cholmod_dense* E = nullptr;                           ///< workspace, reused
-    DenseVector r;
+    std::vector<double> r;
 
     Impl() {
         llt.cholmod().print = 0; // errors are reported by us, not printed by CHOLMOD
@@ -43,7 +91,7 @@ struct Cholmod::Impl {
     Impl(const Impl&) = delete;
     Impl& operator=(const Impl&) = delete;
 
-    bool samePattern(const SparseMatrix& A) const {
+    bool samePattern(const SparseMatrixView& A) const {
         const auto n = static_cast<std::size_t>(A.outerSize());
         if (!analysed || outer.size() != n + 1)
             return false;
@@ -51,7 +99,7 @@ struct Cholmod::Impl {
         return inner.size() == nnz && std::equal(outer.begin(), outer.end(), A.outerIndexPtr()) &&
                std::equal(inner.begin(), inner.end(), A.innerIndexPtr());
     }
-    void keepPattern(const SparseMatrix& A) {
+    void keepPattern(const SparseMatrixView& A) {
         outer.assign(A.outerIndexPtr(), A.outerIndexPtr() + A.outerSize() + 1);
         inner.assign(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
     }
@@ -71,15 +119,15 @@ Cholmod::Cholmod(const ModelChoice& choice)
 
 Cholmod::~Cholmod() = default;
 
-void Cholmod::setMatrix(const SparseMatrix& A) {
-    A_ = nullptr;
+void Cholmod::doSetMatrix(const SparseMatrixView& A) {
+    A_.reset();
     impl_->factored = false;
     linear::checkMatrix(A, name());
     linear::requireFinite(A, name());
     if (A.rows() > 0) {
         if (!impl_->samePattern(A)) {
             impl_->analysed = false;
-            impl_->llt.analyzePattern(A);
+            impl_->llt.analyzeView(A);
             FVP_CHECK(impl_->llt.factor() != nullptr && impl_->llt.cholmod().status >= CHOLMOD_OK,
                       InternalError(fmt::format("CHOLMOD analysis failed (status {})",
                                                 impl_->llt.cholmod().status),
@@ -89,7 +137,7 @@ void Cholmod::setMatrix(const SparseMatrix& A) {
             impl_->analysed = true;
             ++analyses_;
         }
-        impl_->llt.factorize(A);
+        impl_->llt.factorizeView(A);
         if (impl_->llt.info() != Eigen::Success) {
             const cholmod_factor* L = impl_->llt.factor();
             long row = -1;
@@ -107,10 +155,10 @@ void Cholmod::setMatrix(const SparseMatrix& A) {
     }
     impl_->factored = true;
     countSetup();
-    A_ = &A;
+    A_.emplace(A);
 }
 
-LinearSolveReport Cholmod::solve(const DenseVector& b, DenseVector& x) {
+LinearSolveReport Cholmod::doSolve(const VectorView& b, MutableVectorView x) {
     linear::prepareSolve(A_, b, x, name());
     LinearSolveReport report;
     double bNorm = 0.0;
@@ -133,7 +181,9 @@ LinearSolveReport Cholmod::solve(const DenseVector& b, DenseVector& x) {
               InternalError(fmt::format("CHOLMOD solve failed (status {})", c.status),
                             fmt::format("linear solver '{}'", name()), "out of memory?"));
     std::memcpy(x.data(), impl_->X->x, static_cast<std::size_t>(n) * sizeof(double));
-    report.residual = linear::residual(*A_, b, x, impl_->r) / bNorm;
+    report.residual =
+        linear::residual(*A_, b, x, linear::mapResized(impl_->r, static_cast<std::size_t>(n))) /
+        bNorm;
     report.converged = report.residual <= controls_.tolerance;
     return report;
 }

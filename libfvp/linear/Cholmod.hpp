@@ -14,6 +14,13 @@
 //   residual ||b - A x||_2 / ||b||_2; converged = residual <= tolerance (a direct solve of a
 //   very ill-conditioned matrix can miss it).
 //
+//   Allocation: CHOLMOD allocates inside every setMatrix (the supernodal factorisation: about a
+//   thousand blocks for 900 unknowns; the symbolic analysis too when the pattern changes) and a
+//   few blocks in every solve (cholmod_solve2, although X, Y and E are kept); the wrapper's own
+//   arrays keep their capacity. A step with cholmod therefore allocates in its factorisations
+//   and solves (docs/performance.md, "Allocations in the step"; counted by
+//   tests/allocation/test_solverAllocations.cpp).
+//
 //   Cost: fill-in of L ~ O(N log N) in 2D with nested dissection; the factorisation is
 //   O(N^1.5) in 2D. Worth it when several right-hand sides share one matrix (the viscous solve
 //   has d of them) or when CG converges slowly.
@@ -46,17 +53,18 @@ public:
     explicit Cholmod(const ModelChoice& choice);
     ~Cholmod() override;
 
-    void setMatrix(const SparseMatrix& A) override;
-    LinearSolveReport solve(const DenseVector& b, DenseVector& x) override;
     double tolerance() const override { return controls_.tolerance; }
 
     /// Symbolic analyses done since construction (a new one only when the pattern changes).
     long analyses() const { return analyses_; }
 
 private:
+    void doSetMatrix(const SparseMatrixView& A) override;
+    LinearSolveReport doSolve(const VectorView& b, MutableVectorView x) override;
+
     struct Impl; // CHOLMOD's types stay out of this installed header
     linear::SolverControls controls_;
-    const SparseMatrix* A_ = nullptr;
+    std::optional<SparseMatrixView> A_;
     std::unique_ptr<Impl> impl_;
     long analyses_ = 0;
 };

@@ -2,6 +2,7 @@
 
 #include "libcore/error/Error.hpp"
 #include "libcore/util/OpenMP.hpp"
+#include "libcore/util/WorkArrays.hpp"
 
 #include <fmt/format.h>
 
@@ -37,19 +38,19 @@ Iccg::Iccg(const ModelChoice& choice)
       blocks_(choice.coeffs ? choice.coeffs->integer("blocks") : 1),
       reuseFactor_(choice.coeffs ? choice.coeffs->boolean("reuseFactor") : true) {}
 
-void Iccg::updateMatrix(const SparseMatrix& A) {
-    if (!reuseFactor_ || A_ == nullptr || A.rows() != static_cast<Eigen::Index>(invDiag_.size())) {
-        setMatrix(A);
+void Iccg::doUpdateMatrix(const SparseMatrixView& A) {
+    if (!reuseFactor_ || !A_ || A.rows() != static_cast<Eigen::Index>(invDiag_.size())) {
+        doSetMatrix(A);
         return;
     }
-    A_ = nullptr;
+    A_.reset();
     linear::checkMatrix(A, name());
     linear::requireFinite(A, name());
-    A_ = &A;
+    A_.emplace(A);
 }
 
-void Iccg::setMatrix(const SparseMatrix& A) {
-    A_ = nullptr;
+void Iccg::doSetMatrix(const SparseMatrixView& A) {
+    A_.reset();
     linear::checkMatrix(A, name());
     linear::requireFinite(A, name());
     const auto n = static_cast<std::size_t>(A.rows());
@@ -64,7 +65,7 @@ void Iccg::setMatrix(const SparseMatrix& A) {
     blockStart_.resize(nBlocks + 1);
     for (std::size_t b = 0; b <= nBlocks; ++b)
         blockStart_[b] = static_cast<StorageIndex>(b * n / nBlocks);
-    rowBlock_.resize(n);
+    resizeWithSlack(rowBlock_, n);
     for (std::size_t b = 0; b < nBlocks; ++b)
         std::fill(rowBlock_.begin() + blockStart_[b], rowBlock_.begin() + blockStart_[b + 1],
                   static_cast<StorageIndex>(b));
@@ -74,7 +75,7 @@ void Iccg::setMatrix(const SparseMatrix& A) {
 
     // Lower triangle of A in compressed rows: count, prefix sum, fill in column order (so every
     // row comes out in ascending column order, its diagonal last).
-    rowStart_.assign(n + 1, 0);
+    assignWithSlack(rowStart_, n + 1, StorageIndex{0});
     for (std::size_t j = 0; j < n; ++j)
         for (StorageIndex p = outer[j]; p < outer[j + 1]; ++p)
             if (inFactor(static_cast<std::size_t>(inner[p]), j))
@@ -82,10 +83,10 @@ void Iccg::setMatrix(const SparseMatrix& A) {
     for (std::size_t i = 0; i < n; ++i)
         rowStart_[i + 1] += rowStart_[i];
     const auto nnz = static_cast<std::size_t>(rowStart_[n]);
-    col_.resize(nnz);
-    lowerA_.resize(nnz);
-    val_.resize(nnz);
-    cursor_.assign(rowStart_.begin(), rowStart_.end() - 1);
+    resizeWithSlack(col_, nnz);
+    resizeWithSlack(lowerA_, nnz);
+    resizeWithSlack(val_, nnz);
+    assignWithSlack(cursor_, rowStart_.begin(), rowStart_.end() - 1);
     for (std::size_t j = 0; j < n; ++j)
         for (StorageIndex p = outer[j]; p < outer[j + 1]; ++p) {
             const auto i = static_cast<std::size_t>(inner[p]);
@@ -106,9 +107,9 @@ void Iccg::setMatrix(const SparseMatrix& A) {
                 fmt::format("diagonal entry A_ii = {} (an SPD matrix has A_ii > 0)", aii));
     }
 
-    invDiag_.resize(n);
-    mark_.resize(n);
-    pos_.resize(n);
+    resizeWithSlack(invDiag_, n);
+    resizeWithSlack(mark_, n);
+    resizeWithSlack(pos_, n);
     double alpha = 0.0;
     int retries = 0;
     while (!factorise(alpha)) {
@@ -123,7 +124,7 @@ void Iccg::setMatrix(const SparseMatrix& A) {
     if (alpha > 0.0)
         ++shiftCount_;
     countSetup();
-    A_ = &A;
+    A_.emplace(A);
 }
 
 bool Iccg::factorise(double alpha) {
@@ -179,7 +180,7 @@ long Iccg::factoriseRows(double alpha, std::size_t first, std::size_t last) {
     return -1;
 }
 
-void Iccg::Ic0::apply(const DenseVector& r, DenseVector& z) const {
+void Iccg::Ic0::apply(const VectorView& r, MutableVectorView z) const {
     const auto& start = s_.blockStart_;
     const std::size_t nBlocks = start.size() - 1;
     const bool fvpParallel = nBlocks > 1 && useThreads(static_cast<long>(s_.invDiag_.size()));
@@ -189,7 +190,7 @@ void Iccg::Ic0::apply(const DenseVector& r, DenseVector& z) const {
     });
 }
 
-void Iccg::Ic0::substitute(const DenseVector& r, DenseVector& z, std::size_t first,
+void Iccg::Ic0::substitute(const VectorView& r, MutableVectorView z, std::size_t first,
                            std::size_t last) const {
     const StorageIndex* rs = s_.rowStart_.data();
     const StorageIndex* col = s_.col_.data();
@@ -214,7 +215,7 @@ void Iccg::Ic0::substitute(const DenseVector& r, DenseVector& z, std::size_t fir
     }
 }
 
-LinearSolveReport Iccg::solve(const DenseVector& b, DenseVector& x) {
+LinearSolveReport Iccg::doSolve(const VectorView& b, MutableVectorView x) {
     linear::prepareSolve(A_, b, x, name());
     const Ic0 preconditioner(*this);
     return linear::preconditionedCg(*A_, b, x, preconditioner, controls_.tolerance,
@@ -222,7 +223,8 @@ LinearSolveReport Iccg::solve(const DenseVector& b, DenseVector& x) {
 }
 
 Iccg::Factor Iccg::factor() const {
-    FVP_CHECK(A_ != nullptr, InternalError("iccg: factor() before setMatrix()", "fvpLinearSolver"));
+    FVP_CHECK(A_.has_value(),
+              InternalError("iccg: factor() before setMatrix()", "fvpLinearSolver"));
     const auto n = static_cast<Eigen::Index>(invDiag_.size());
     return Factor(n, n, static_cast<Eigen::Index>(val_.size()), rowStart_.data(), col_.data(),
                   val_.data());

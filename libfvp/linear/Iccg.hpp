@@ -86,11 +86,6 @@ public:
 
     explicit Iccg(const ModelChoice& choice);
 
-    void setMatrix(const SparseMatrix& A) override;
-    /// With reuseFactor: take A and keep the factor of the last setMatrix (A of its size, else
-    /// setMatrix(A)); without: setMatrix(A).
-    void updateMatrix(const SparseMatrix& A) override;
-    LinearSolveReport solve(const DenseVector& b, DenseVector& x) override;
     double tolerance() const override { return controls_.tolerance; }
     long maxIterations() const { return controls_.maxIterations; }
 
@@ -102,14 +97,20 @@ public:
     Factor factor() const;
 
 private:
+    void doSetMatrix(const SparseMatrixView& A) override;
+    /// With reuseFactor: take A and keep the factor of the last setMatrix (A of its size, else
+    /// setMatrix(A)); without: setMatrix(A).
+    void doUpdateMatrix(const SparseMatrixView& A) override;
+    LinearSolveReport doSolve(const VectorView& b, MutableVectorView x) override;
+
     class Ic0 final : public linear::Preconditioner {
     public:
         explicit Ic0(const Iccg& s) : s_(s) {}
-        void apply(const DenseVector& r, DenseVector& z) const override;
+        void apply(const VectorView& r, MutableVectorView z) const override;
 
     private:
         /// Forward and backward substitution of the rows [first, last) of one block.
-        void substitute(const DenseVector& r, DenseVector& z, std::size_t first,
+        void substitute(const VectorView& r, MutableVectorView z, std::size_t first,
                         std::size_t last) const;
         const Iccg& s_;
     };
@@ -120,7 +121,7 @@ private:
     long factoriseRows(double alpha, std::size_t first, std::size_t last);
 
     linear::SolverControls controls_;
-    const SparseMatrix* A_ = nullptr;
+    std::optional<SparseMatrixView> A_; ///< the matrix of the last setMatrix or updateMatrix
     // Lower triangle of A in compressed rows (ascending columns, diagonal last in each row).
     std::vector<StorageIndex> rowStart_, col_;
     std::vector<double> lowerA_;  ///< values of A's lower triangle

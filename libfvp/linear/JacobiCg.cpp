@@ -14,23 +14,24 @@ std::string JacobiCg::description() {
 JacobiCg::JacobiCg(const ModelChoice& choice)
     : LinearSolver(choice), controls_(linear::SolverControls::read(choice, true)) {}
 
-void JacobiCg::setMatrix(const SparseMatrix& A) {
-    A_ = nullptr;
+void JacobiCg::doSetMatrix(const SparseMatrixView& A) {
+    A_.reset();
     linear::checkMatrix(A, name());
     linear::requireFinite(A, name());
     linear::positiveDiagonal(A, name(), invDiag_);
-    invDiag_ = invDiag_.cwiseInverse();
+    for (double& d : invDiag_)
+        d = 1.0 / d;
     countSetup();
-    A_ = &A;
+    A_.emplace(A);
 }
 
-void JacobiCg::Diagonal::apply(const DenseVector& r, DenseVector& z) const {
+void JacobiCg::Diagonal::apply(const VectorView& r, MutableVectorView z) const {
     const Eigen::Index n = r.size();
     for (Eigen::Index i = 0; i < n; ++i)
-        z[i] = inverse_[i] * r[i];
+        z[i] = inverse_[static_cast<std::size_t>(i)] * r[i];
 }
 
-LinearSolveReport JacobiCg::solve(const DenseVector& b, DenseVector& x) {
+LinearSolveReport JacobiCg::doSolve(const VectorView& b, MutableVectorView x) {
     linear::prepareSolve(A_, b, x, name());
     const Diagonal preconditioner(invDiag_);
     return linear::preconditionedCg(*A_, b, x, preconditioner, controls_.tolerance,

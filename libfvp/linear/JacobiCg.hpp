@@ -40,24 +40,25 @@ public:
 
     explicit JacobiCg(const ModelChoice& choice);
 
-    void setMatrix(const SparseMatrix& A) override;
-    LinearSolveReport solve(const DenseVector& b, DenseVector& x) override;
     double tolerance() const override { return controls_.tolerance; }
     long maxIterations() const { return controls_.maxIterations; }
 
 private:
+    void doSetMatrix(const SparseMatrixView& A) override;
+    LinearSolveReport doSolve(const VectorView& b, MutableVectorView x) override;
+
     class Diagonal final : public linear::Preconditioner {
     public:
-        explicit Diagonal(const DenseVector& inverse) : inverse_(inverse) {}
-        void apply(const DenseVector& r, DenseVector& z) const override;
+        explicit Diagonal(const std::vector<double>& inverse) : inverse_(inverse) {}
+        void apply(const VectorView& r, MutableVectorView z) const override;
 
     private:
-        const DenseVector& inverse_;
+        const std::vector<double>& inverse_;
     };
 
     linear::SolverControls controls_;
-    const SparseMatrix* A_ = nullptr;
-    DenseVector invDiag_; ///< 1 / A_ii
+    std::optional<SparseMatrixView> A_;
+    std::vector<double> invDiag_; ///< 1 / A_ii
     linear::CgWorkspace work_;
 };
 

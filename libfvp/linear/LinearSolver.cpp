@@ -3,13 +3,61 @@
 #include "libcore/config/Dictionary.hpp"
 #include "libcore/error/Error.hpp"
 #include "libcore/util/OpenMP.hpp"
+#include "libcore/util/WorkArrays.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
 #include <limits>
 
+namespace fvp {
+
+void CompressedMatrix::resize(Index rows, Index cols) {
+    rows_ = rows;
+    cols_ = cols;
+    assignWithSlack(outer_, static_cast<std::size_t>(cols) + 1, StorageIndex{0});
+    inner_.clear();
+    value_.clear();
+}
+
+void CompressedMatrix::resizeNonZeros(Index nnz) {
+    resizeWithSlack(inner_, static_cast<std::size_t>(nnz));
+    resizeWithSlack(value_, static_cast<std::size_t>(nnz));
+}
+
+SparseMatrixView CompressedMatrix::view() const {
+    return SparseMatrixView(rows_, cols_, nonZeros(), outer_.data(), inner_.data(), value_.data());
+}
+
+void LinearSolver::setMatrix(const SparseMatrix& A) {
+    linear::checkMatrix(A, name());
+    doSetMatrix(linear::view(A));
+}
+
+void LinearSolver::updateMatrix(const SparseMatrix& A) {
+    linear::checkMatrix(A, name());
+    doUpdateMatrix(linear::view(A));
+}
+
+LinearSolveReport LinearSolver::solve(const DenseVector& b, DenseVector& x) {
+    if (x.size() == 0 && b.size() > 0)
+        x.setZero(b.size());
+    return doSolve(VectorView(b), MutableVectorView(x));
+}
+
+} // namespace fvp
+
 namespace fvp::linear {
+
+SparseMatrixView view(const SparseMatrix& A) {
+    return SparseMatrixView(A.rows(), A.cols(), A.nonZeros(), A.outerIndexPtr(), A.innerIndexPtr(),
+                            A.valuePtr());
+}
+
+Eigen::Map<DenseVector> mapResized(std::vector<double>& v, std::size_t n) {
+    resizeWithSlack(v, n);
+    return Eigen::Map<DenseVector>(v.data(), static_cast<Eigen::Index>(n));
+}
 
 ParameterSchema SolverControls::schema(const std::string& title, bool iterative) {
     ParameterSchema s(title);
@@ -43,6 +91,13 @@ SolverControls SolverControls::read(const ModelChoice& choice, bool iterative) {
     return c;
 }
 
+void checkMatrix(const SparseMatrixView& A, const std::string& solver) {
+    FVP_CHECK(A.rows() == A.cols(),
+              InternalError(fmt::format("linear solver '{}' was given a {} x {} matrix", solver,
+                                        A.rows(), A.cols()),
+                            "fvpLinearSolver", "the system matrix must be square"));
+}
+
 void checkMatrix(const SparseMatrix& A, const std::string& solver) {
     FVP_CHECK(A.rows() == A.cols(),
               InternalError(fmt::format("linear solver '{}' was given a {} x {} matrix", solver,
@@ -54,7 +109,7 @@ void checkMatrix(const SparseMatrix& A, const std::string& solver) {
                       "fvpLinearSolver", "call makeCompressed() after assembly"));
 }
 
-void requireFinite(const SparseMatrix& A, const std::string& solver) {
+void requireFinite(const SparseMatrixView& A, const std::string& solver) {
     const double* v = A.valuePtr();
     const auto* outer = A.outerIndexPtr();
     const auto* inner = A.innerIndexPtr();
@@ -78,10 +133,10 @@ void throwNotPositiveDefinite(const std::string& solver, long row, const std::st
                          "ppe.compressibility); else the assembly is wrong");
 }
 
-void positiveDiagonal(const SparseMatrix& A, const std::string& solver, DenseVector& diagonal) {
+void positiveDiagonal(const SparseMatrixView& A, const std::string& solver,
+                      std::vector<double>& diagonal) {
     const Eigen::Index n = A.rows();
-    if (diagonal.size() != n)
-        diagonal.resize(n);
+    diagonal.resize(static_cast<std::size_t>(n));
     const double* v = A.valuePtr();
     const auto* outer = A.outerIndexPtr();
     const auto* inner = A.innerIndexPtr();
@@ -94,11 +149,12 @@ void positiveDiagonal(const SparseMatrix& A, const std::string& solver, DenseVec
             throwNotPositiveDefinite(
                 solver, static_cast<long>(j),
                 fmt::format("diagonal entry A_ii = {} (an SPD matrix has A_ii > 0)", ajj));
-        diagonal[j] = ajj;
+        diagonal[static_cast<std::size_t>(j)] = ajj;
     }
 }
 
-bool trivialSolve(const DenseVector& b, DenseVector& x, LinearSolveReport& report, double& bNorm) {
+bool trivialSolve(const VectorView& b, MutableVectorView x, LinearSolveReport& report,
+                  double& bNorm) {
     report = LinearSolveReport{};
     bNorm = 0.0;
     if (b.size() == 0) {
@@ -114,9 +170,9 @@ bool trivialSolve(const DenseVector& b, DenseVector& x, LinearSolveReport& repor
     return false;
 }
 
-void prepareSolve(const SparseMatrix* A, const DenseVector& b, DenseVector& x,
-                  const std::string& solver) {
-    FVP_CHECK(A != nullptr,
+void prepareSolve(const std::optional<SparseMatrixView>& A, const VectorView& b,
+                  const VectorView& x, const std::string& solver) {
+    FVP_CHECK(A.has_value(),
               InternalError(fmt::format("linear solver '{}': solve() without a matrix (setMatrix() "
                                         "not called, or it threw)",
                                         solver),
@@ -126,8 +182,6 @@ void prepareSolve(const SparseMatrix* A, const DenseVector& b, DenseVector& x,
                                         "matrix of size {}",
                                         solver, b.size(), A->rows()),
                             "fvpLinearSolver"));
-    if (x.size() == 0 && b.size() > 0)
-        x.setZero(b.size());
     FVP_CHECK(x.size() == b.size(),
               InternalError(fmt::format("linear solver '{}': initial guess of size {} for a "
                                         "system of size {}",
@@ -135,7 +189,7 @@ void prepareSolve(const SparseMatrix* A, const DenseVector& b, DenseVector& x,
                             "fvpLinearSolver"));
 }
 
-double dot(const DenseVector& a, const DenseVector& b) {
+double dot(const VectorView& a, const VectorView& b) {
     const Eigen::Index n = a.size();
     const double* x = a.data();
     const double* y = b.data();
@@ -152,16 +206,15 @@ double dot(const DenseVector& a, const DenseVector& b) {
     return (s0 + s1) + (s2 + s3);
 }
 
-double norm(const DenseVector& v) {
+double norm(const VectorView& v) {
     return std::sqrt(dot(v, v));
 }
 
-void multiply(const SparseMatrix& A, const DenseVector& x, DenseVector& y) {
+void multiply(const SparseMatrixView& A, const VectorView& x, MutableVectorView y) {
     // A is symmetric in full storage: row i of A is its column i, so y_i is a gather over the
     // column. Each y_i is summed by one thread in a fixed order, whatever the thread count.
     const Eigen::Index n = A.outerSize();
-    if (y.size() != A.rows())
-        y.resize(A.rows());
+    FVP_ASSERT(y.size() == A.rows() && x.size() == A.cols());
     const double* v = A.valuePtr();
     const auto* outer = A.outerIndexPtr();
     const auto* inner = A.innerIndexPtr();
@@ -176,7 +229,8 @@ void multiply(const SparseMatrix& A, const DenseVector& x, DenseVector& y) {
     });
 }
 
-double residual(const SparseMatrix& A, const DenseVector& b, const DenseVector& x, DenseVector& r) {
+double residual(const SparseMatrixView& A, const VectorView& b, const VectorView& x,
+                MutableVectorView r) {
     multiply(A, x, r);
     const Eigen::Index n = b.size();
     for (Eigen::Index i = 0; i < n; ++i)
@@ -184,9 +238,9 @@ double residual(const SparseMatrix& A, const DenseVector& b, const DenseVector& 
     return norm(r);
 }
 
-LinearSolveReport preconditionedCg(const SparseMatrix& A, const DenseVector& b, DenseVector& x,
-                                   const Preconditioner& M, double tolerance, long maxIterations,
-                                   CgWorkspace& w) {
+LinearSolveReport preconditionedCg(const SparseMatrixView& A, const VectorView& b,
+                                   MutableVectorView x, const Preconditioner& M, double tolerance,
+                                   long maxIterations, CgWorkspace& w) {
     LinearSolveReport report;
     const Eigen::Index n = b.size();
     if (n == 0) {
@@ -199,13 +253,11 @@ LinearSolveReport preconditionedCg(const SparseMatrix& A, const DenseVector& b, 
         report.converged = true;
         return report;
     }
-    for (DenseVector* v : {&w.r, &w.z, &w.p, &w.q})
-        if (v->size() != n)
-            v->resize(n);
-    DenseVector& r = w.r;
-    DenseVector& z = w.z;
-    DenseVector& p = w.p;
-    DenseVector& q = w.q;
+    const auto size = static_cast<std::size_t>(n);
+    Eigen::Map<DenseVector> r = mapResized(w.r, size);
+    Eigen::Map<DenseVector> z = mapResized(w.z, size);
+    Eigen::Map<DenseVector> p = mapResized(w.p, size);
+    Eigen::Map<DenseVector> q = mapResized(w.q, size);
 
     const double target = tolerance * bNorm;
     const bool fvpParallel = useThreads(static_cast<long>(n)); // the element-wise updates

@@ -6,6 +6,7 @@
 #include "libcore/util/OpenMP.hpp"
 #include "libcore/util/Strings.hpp"
 #include "libcore/util/Timers.hpp"
+#include "libcore/util/WorkArrays.hpp"
 #include "libfvp/particles/ParticleType.hpp"
 
 #include <fmt/format.h>
@@ -24,6 +25,11 @@ inline std::size_t at(Label i) {
 }
 
 constexpr const char* prefix = "particles";
+
+/// The storage of v as the linear solvers' vector (no copy).
+Eigen::Map<DenseVector> asVector(std::vector<double>& v) {
+    return Eigen::Map<DenseVector>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
 
 std::vector<std::string> splitLines(const std::string& s) {
     std::vector<std::string> out;
@@ -98,6 +104,19 @@ struct FvpSystem::Fields {
         };
     }
 };
+
+void FvpStepReport::clear() {
+    std::vector<long> iterations = std::move(pressureIterations);
+    std::vector<double> residuals = std::move(pressureResiduals);
+    std::string limited = std::move(limitedBy);
+    *this = FvpStepReport{};
+    iterations.clear();
+    residuals.clear();
+    limited.clear();
+    pressureIterations = std::move(iterations);
+    pressureResiduals = std::move(residuals);
+    limitedBy = std::move(limited);
+}
 
 FluidState readFluidState(const StateReader& state) {
     FluidState s;
@@ -227,6 +246,8 @@ FvpSystem::FvpSystem(FvpSettings settings, FluidState fluid, double maxDeltaT, T
     rho_.assign(n, settings_.density);
     mu_.assign(n, settings_.viscosity);
     forces_.assign(groups_.size(), BoundaryForce{});
+    report_.pressureIterations.reserve(static_cast<std::size_t>(settings_.nCorrectors));
+    report_.pressureResiduals.reserve(static_cast<std::size_t>(settings_.nCorrectors));
 }
 
 FvpSystem::~FvpSystem() = default;
@@ -327,7 +348,7 @@ void FvpSystem::buildNeighbours(std::span<const Vector> x, bool newOrder) {
     for (std::size_t i = 0; i < n; ++i)
         active_[i] = f_->type[i] != static_cast<std::int32_t>(ParticleType::Inactive) ? 1 : 0;
     verlet_.update(x, kernel_->cutoff(), box_, active_);
-    w_.resize(at(neighbours().totalPairs()));
+    resizeWithSlack(w_, at(neighbours().totalPairs()));
     ops::pairWeights(*kernel_, neighbours(), w_);
     if (settings_.pressureOrderingBands && (newOrder || spatialOrder_.order().size() != n))
         spatialOrder_.compute(x, kernel_->cutoff());
@@ -338,13 +359,12 @@ void FvpSystem::detectSurface() {
     const std::size_t n = at(particles_.size());
     n_.resize(n);
     ops::numberDensity(st, n_);
-    std::vector<double> nSurface;
     double n0s = kernel_->n0();
     Label latticeNeighbours = kernel_->lattice().neighbours;
     std::span<const double> nDetect = n_;
     if (surfaceKernel_) {
-        numberDensityOver(neighbours(), f_->type, *surfaceKernel_, box_, xStar_, nSurface);
-        nDetect = nSurface;
+        numberDensityOver(neighbours(), f_->type, *surfaceKernel_, box_, xStar_, nSurface_);
+        nDetect = nSurface_;
         n0s = surfaceKernel_->n0();
         latticeNeighbours = surfaceKernel_->lattice().neighbours;
     }
@@ -481,7 +501,8 @@ void FvpSystem::ppeSource(double dt, long corrector) {
     };
     switch (kind) {
     case PpeSource::DivPaper: {
-        std::vector<Vector> u(uStart_);
+        std::vector<Vector>& u = sourceWork_;
+        u.assign(uStart_.begin(), uStart_.end());
         for (std::size_t i = 0; i < n; ++i)
             if (!moves(static_cast<Label>(i)))
                 u[i] = normalVelocity(i);
@@ -505,7 +526,8 @@ void FvpSystem::ppeSource(double dt, long corrector) {
     }
     case PpeSource::Pnd: {
         if (corrector == 0) {
-            std::vector<Vector> x(xStart_);
+            std::vector<Vector>& x = sourceWork_;
+            x.assign(xStart_.begin(), xStart_.end());
             for (std::size_t i = 0; i < n; ++i)
                 x[i] = moves(static_cast<Label>(i)) ? Vector(xStart_[i] + dt * uTilde_[i])
                                                     : f_->position[i];
@@ -517,7 +539,8 @@ void FvpSystem::ppeSource(double dt, long corrector) {
     }
     case PpeSource::Hs:
     case PpeSource::HsEcs: {
-        std::vector<double> rate(n);
+        std::vector<double>& rate = rate_;
+        rate.resize(n);
         ops::numberDensityRate(st, *kernel_, coeffs_, uTilde_, rate);
         if (kind == PpeSource::HsEcs && corrector == 0)
             densityOn(xStart_, nStart_);
@@ -559,7 +582,7 @@ void FvpSystem::solvePressure(double dt, double t, long stepIndex, long correcto
     const Stencil st(neighbours(), w_, pressureTypes_);
     {
         auto scope = timedScope(timers_, "assembly");
-        a_.resize(w_.size());
+        resizeWithSlack(a_, w_.size());
         ops::ppeCoefficients(st, coeffs_, rho_, a_);
         unknown_.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
@@ -576,8 +599,8 @@ void FvpSystem::solvePressure(double dt, double t, long stepIndex, long correcto
         diag_.assign(n, settings_.compressibility / (dt * dt));
         assembleSymmetric(neighbours(), pressureMap_, a_, diag_, A_);
         const int m = pressureMap_.size();
-        b_.resize(m);
-        x_.resize(m);
+        resizeWithSlack(b_, at(m));
+        resizeWithSlack(x_, at(m));
         for (int k = 0; k < m; ++k) {
             const std::size_t i = at(pressureMap_.particle(k));
             b_[k] = -source_[i];
@@ -593,15 +616,15 @@ void FvpSystem::solvePressure(double dt, double t, long stepIndex, long correcto
         auto scope = timedScope(timers_, "pressure setup");
         const auto unknowns = pressureMap_.particles();
         if (corrector > 0 && std::ranges::equal(unknowns, factoredUnknowns_)) {
-            pressureSolver_->updateMatrix(A_);
+            pressureSolver_->updateMatrix(A_.view());
         } else {
-            pressureSolver_->setMatrix(A_);
-            factoredUnknowns_.assign(unknowns.begin(), unknowns.end());
+            pressureSolver_->setMatrix(A_.view());
+            assignWithSlack(factoredUnknowns_, unknowns.begin(), unknowns.end());
         }
     }
     {
         auto scope = timedScope(timers_, "pressure solve");
-        r = pressureSolver_->solve(b_, x_);
+        r = pressureSolver_->solve(asVector(b_), asVector(x_));
     }
     report_.pressureIterations.push_back(r.iterations);
     report_.pressureResiduals.push_back(r.residual);
@@ -640,7 +663,7 @@ void FvpSystem::solveVelocity(double dt, double t, long stepIndex) {
     }
     {
         auto scope = timedScope(timers_, "assembly");
-        c_.resize(w_.size());
+        resizeWithSlack(c_, w_.size());
         ops::viscousCoefficients(st, coeffs_, settings_.wallSlip, mu_, c_);
         unknown_.resize(n);
         for (std::size_t i = 0; i < n; ++i)
@@ -653,13 +676,13 @@ void FvpSystem::solveVelocity(double dt, double t, long stepIndex) {
         for (std::size_t i = 0; i < n; ++i)
             diag_[i] = rho_[i] / dt;
         assembleSymmetric(neighbours(), velocityMap_, c_, diag_, M_);
-        viscousSolver_->setMatrix(M_);
+        viscousSolver_->setMatrix(M_.view());
     }
     const int m = velocityMap_.size();
     const auto offsets = neighbours().offsets();
     const auto idx = neighbours().indices();
-    rhs_.resize(m);
-    sol_.resize(m);
+    resizeWithSlack(rhs_, at(m));
+    resizeWithSlack(sol_, at(m));
     for (int d = 0; d < dim; ++d) {
         {
             auto scope = timedScope(timers_, "assembly");
@@ -680,7 +703,7 @@ void FvpSystem::solveVelocity(double dt, double t, long stepIndex) {
         LinearSolveReport r;
         {
             auto scope = timedScope(timers_, "viscous solve");
-            r = viscousSolver_->solve(rhs_, sol_);
+            r = viscousSolver_->solve(asVector(rhs_), asVector(sol_));
         }
         report_.viscousIterations += r.iterations;
         report_.viscousResidual = std::max(report_.viscousResidual, r.residual);
@@ -1019,7 +1042,7 @@ void FvpSystem::advanceFluid(double t, double dt, long stepIndex) {
 
 void FvpSystem::fluidStep(double t, double dt, long stepIndex) {
     FVP_CHECK(dt > 0.0, InternalError("FvpSystem::advance with a non-positive step"));
-    report_ = FvpStepReport{};
+    report_.clear();
     report_.deltaT = dt;
     const std::size_t n = at(particles_.size());
     xStart_ = f_->position;

@@ -63,6 +63,10 @@ class Timers;
 
 /// What the last step did (for the log line and the tests).
 struct FvpStepReport {
+    /// Back to a new report's values, the vectors and the string keeping their capacity (the
+    /// step allocates nothing).
+    void clear();
+
     double deltaT = 0.0;
     double courant = 0.0;                  ///< C(dt) of eq. 21 at the end of the step
     std::string limitedBy;                 ///< what set the next step: courant, recovery, ...
@@ -195,6 +199,8 @@ private:
     std::vector<Vector> xStart_, uStart_, xStar_, uStar_, uTilde_, accel_, visc_;
     std::vector<Vector> normal_; ///< boundary particles' face normals (into the fluid)
     std::vector<double> rho_, mu_, w_, a_, c_, n_, source_, diag_, nStart_;
+    std::vector<double> nSurface_, rate_;  ///< n_i of the surface kernel; Dn/Dt (hs sources)
+    std::vector<Vector> sourceWork_;       ///< velocities or positions of the PPE source
     std::vector<double> pLatest_, defect_; ///< consistent projection (ppe.projection)
     std::vector<Vector> accelLatest_, accelSurface_, accelHydro_;
     std::vector<double> pDynamic_, pHydro_;
@@ -211,8 +217,8 @@ private:
     /// Numbering of the PPE unknowns (pressureOrdering), for the neighbour list's positions.
     SpatialOrder spatialOrder_;
     std::vector<Label> factoredUnknowns_; ///< unknowns of the pressure solver's last setMatrix
-    SparseMatrix A_, M_;
-    DenseVector b_, x_, rhs_, sol_;
+    CompressedMatrix A_, M_;              ///< keep their capacity (Eigen's SparseMatrix would not)
+    std::vector<double> b_, x_, rhs_, sol_;
     std::vector<BoundaryForce> forces_;
     FvpStepReport report_;
 };

@@ -67,32 +67,34 @@ std::span<const Label> SpatialOrder::compute(std::span<const Vector> positions, 
     return order_;
 }
 
-void assembleSymmetric(const NeighbourList& nl, const UnknownMap& map, std::span<const double> k,
-                       std::span<const double> diag, SparseMatrix& A) {
+namespace {
+
+/// assembleSymmetric into a SparseMatrix or a CompressedMatrix (the same calls on both).
+template <class Matrix>
+void assemble(const NeighbourList& nl, const UnknownMap& map, std::span<const double> k,
+              std::span<const double> diag, Matrix& A) {
     FVP_ASSERT(k.size() == static_cast<std::size_t>(nl.totalPairs()));
     const int m = map.size();
     const auto offsets = nl.offsets();
     const auto indices = nl.indices();
-    std::vector<int> counts(static_cast<std::size_t>(m) + 1, 0);
+    // The entries per column are counted into the column starts themselves (no work array).
+    A.resize(m, m);
+    int* outer = A.outerIndexPtr();
     const bool fvpParallel = useThreads(m);
     parallelFor(m, fvpParallel, [&](int r) {
         const Label i = map.particle(r);
         int c = 1; // the diagonal
         for (Label q = offsets[at(i)]; q < offsets[at(i) + 1]; ++q)
             c += (map.index(indices[at(q)]) >= 0 && k[at(q)] != 0.0) ? 1 : 0;
-        counts[static_cast<std::size_t>(r) + 1] = c;
+        outer[r + 1] = c;
     });
     for (int r = 0; r < m; ++r)
-        counts[static_cast<std::size_t>(r) + 1] += counts[static_cast<std::size_t>(r)];
-    const int nnz = counts[static_cast<std::size_t>(m)];
+        outer[r + 1] += outer[r];
+    const int nnz = outer[m];
 
-    A.resize(m, m);
     A.resizeNonZeros(nnz);
-    int* outer = A.outerIndexPtr();
     int* inner = A.innerIndexPtr();
     double* value = A.valuePtr();
-    for (int r = 0; r <= m; ++r)
-        outer[r] = counts[static_cast<std::size_t>(r)];
     parallelFor(m, fvpParallel, [&](int r) {
         const Label i = map.particle(r);
         const int first = outer[r];
@@ -125,6 +127,19 @@ void assembleSymmetric(const NeighbourList& nl, const UnknownMap& map, std::span
             value[b] = v;
         }
     });
+}
+
+} // namespace
+
+void assembleSymmetric(const NeighbourList& neighbours, const UnknownMap& map,
+                       std::span<const double> k, std::span<const double> diag, SparseMatrix& A) {
+    assemble(neighbours, map, k, diag, A);
+}
+
+void assembleSymmetric(const NeighbourList& neighbours, const UnknownMap& map,
+                       std::span<const double> k, std::span<const double> diag,
+                       CompressedMatrix& A) {
+    assemble(neighbours, map, k, diag, A);
 }
 
 } // namespace fvp

@@ -9,10 +9,10 @@
 // the matrix: their column is eliminated into the right-hand side by the caller, so A stays
 // symmetric (k_ij = k_ji) and, with k_ij > 0, an M-matrix [lit: PolyMPS, OpenMPS].
 //
-// The matrix is written straight into Eigen's compressed column storage (full storage, both
-// triangles): count pass, prefix sum, fill pass, each row sorted by column (the diagonal summed
-// in the neighbour list's ascending j order), so the result is bitwise the same for any thread
-// count.
+// The matrix is written straight into compressed column storage (full storage, both
+// triangles; a CompressedMatrix or Eigen's SparseMatrix): count pass, prefix sum, fill pass, each
+// row sorted by column (the diagonal summed in the neighbour list's ascending j order), so the
+// result is bitwise the same for any thread count.
 #pragma once
 
 #include "libcore/neighbour/CellList.hpp"
@@ -67,8 +67,13 @@ private:
 
 /// A = diag + sum k_ij (see above) for the unknowns of `map`; `k` is aligned with
 /// neighbours.indices(), `diag` has one entry per particle. Each column comes out in ascending
-/// row order for any numbering of the map.
+/// row order for any numbering of the map. Into a CompressedMatrix (the FVP step's), nothing is
+/// allocated unless the matrix is larger than any before; a SparseMatrix reallocates its column
+/// starts whenever the number of unknowns changes.
 void assembleSymmetric(const NeighbourList& neighbours, const UnknownMap& map,
                        std::span<const double> k, std::span<const double> diag, SparseMatrix& A);
+void assembleSymmetric(const NeighbourList& neighbours, const UnknownMap& map,
+                       std::span<const double> k, std::span<const double> diag,
+                       CompressedMatrix& A);
 
 } // namespace fvp

@@ -94,7 +94,8 @@ TEST(AllocationCounter, CountsAllocationsInsideTheSharedLibraries) {
         EXPECT_EQ(scope.counts().total(), 0) << scope.counts();
     }
     // libfvp: assembling into an Eigen SparseMatrix (Eigen code inlined into libfvp) allocates
-    // the column starts with malloc and the entries with new[].
+    // the column starts with malloc and the entries with new[]; a CompressedMatrix of that size
+    // assembles again without allocating.
     const std::vector<Vector> x{Vector(0.0, 0.0), Vector(1.0, 0.0), Vector(2.0, 0.0)};
     CellList cells;
     cells.build(x, 1.5);
@@ -113,6 +114,14 @@ TEST(AllocationCounter, CountsAllocationsInsideTheSharedLibraries) {
         EXPECT_GE(scope.counts().operatorNew, 1) << scope.counts();
     }
     EXPECT_EQ(A.nonZeros(), 7);
+    CompressedMatrix C;
+    assembleSymmetric(neighbours, map, k, diag, C);
+    {
+        const AllocationScope scope;
+        assembleSymmetric(neighbours, map, k, diag, C);
+        EXPECT_EQ(scope.counts().total(), 0) << scope.counts();
+    }
+    EXPECT_EQ(C.nonZeros(), 7);
 }
 
 TEST(AllocationCounter, CountsNothingOutsideAScopeAndNests) {
