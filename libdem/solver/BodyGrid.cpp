@@ -1,5 +1,7 @@
 #include "libdem/solver/BodyGrid.hpp"
 
+#include "libcore/util/WorkArrays.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -31,7 +33,7 @@ void BodyGrid::build(std::span<const Vector> x, double minCellSize, bool paralle
         n_[static_cast<std::size_t>(k)] =
             std::max<Label>(1, static_cast<Label>(std::ceil(ext[k] / h_)));
     const auto cells = static_cast<std::size_t>(n_[0] * n_[1]);
-    start_.assign(cells + 1, 0);
+    assignWithSlack(start_, cells + 1, Label{0});
     cellOf_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
         const auto c = coords(x[i]);
@@ -41,9 +43,9 @@ void BodyGrid::build(std::span<const Vector> x, double minCellSize, bool paralle
     for (std::size_t c = 0; c < cells; ++c)
         start_[c + 1] += start_[c];
     sorted_.resize(n);
-    std::vector<Label> fill(start_.begin(), start_.end() - 1);
+    assignWithSlack(fill_, start_.begin(), start_.end() - 1);
     for (std::size_t i = 0; i < n; ++i) // ascending i: each cell stays sorted
-        sorted_[static_cast<std::size_t>(fill[static_cast<std::size_t>(cellOf_[i])]++)] =
+        sorted_[static_cast<std::size_t>(fill_[static_cast<std::size_t>(cellOf_[i])]++)] =
             static_cast<Label>(i);
 }
 

@@ -8,7 +8,7 @@
 // costs more than binning a few hundred discs (and can take milliseconds on a loaded machine).
 // Both give every cell's bodies in ascending index, so the candidate lists are identical. The
 // grid never throws for sparse sets: when the bounding box would need more than 4N + 10^6
-// cells, h is enlarged (correct, only slower).
+// cells, h is enlarged (correct, only slower). The arrays keep their capacity between builds.
 #pragma once
 
 #include "libcore/neighbour/CellList.hpp"
@@ -38,6 +38,7 @@ private:
     double h_ = 1.0;
     std::array<Label, 2> n_{0, 0};
     std::vector<Label> start_, sorted_, cellOf_;
+    std::vector<Label> fill_; ///< write cursor per cell (kept: no allocation per build)
 };
 
 } // namespace fvp::dem

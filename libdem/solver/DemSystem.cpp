@@ -6,6 +6,7 @@
 #include "libcore/util/OpenMP.hpp"
 #include "libcore/util/Strings.hpp"
 #include "libcore/util/Timers.hpp"
+#include "libcore/util/WorkArrays.hpp"
 
 #include <fmt/format.h>
 
@@ -113,11 +114,22 @@ ParameterSchema DemSystem::schema() {
 
 void DemSystem::Candidates::resizeResults() {
     const std::size_t n = size();
-    force.resize(n);
-    torqueI.resize(n);
-    torqueJ.resize(n);
-    overlap.resize(n);
-    result.resize(n);
+    assignWithSlack(force, n, Vector(Vector::Zero()));
+    assignWithSlack(torqueI, n, 0.0);
+    assignWithSlack(torqueJ, n, 0.0);
+    assignWithSlack(overlap, n, 0.0);
+    assignWithSlack(result, n, ContactForce{});
+}
+
+void DemSystem::Candidates::reserve(std::size_t n) {
+    reserveWithSlack(first, n);
+    reserveWithSlack(second, n);
+    reserveWithSlack(history, n);
+    reserveWithSlack(force, n);
+    reserveWithSlack(torqueI, n);
+    reserveWithSlack(torqueJ, n);
+    reserveWithSlack(overlap, n);
+    reserveWithSlack(result, n);
 }
 
 void DemSystem::Candidates::clear() {
@@ -518,10 +530,13 @@ void DemSystem::advance(double t, double dt, long step) {
 
 void DemSystem::rebuild(double t) {
     const std::size_t n = static_cast<std::size_t>(size());
-    Candidates freshPairs, freshWalls;
+    Candidates& freshPairs = freshPairs_;
+    Candidates& freshWalls = freshWalls_;
+    freshPairs.clear();
+    freshWalls.clear();
     if (n > 0) {
         grid_.build(f_.position, maxDiameter_ + skin_, static_cast<Label>(n) >= parallelThreshold_);
-        std::vector<std::int32_t> js;
+        std::vector<std::int32_t>& js = js_;
         for (std::size_t i = 0; i < n; ++i) {
             const Vector& xi = f_.position[i];
             const auto c = grid_.coords(xi);
@@ -559,14 +574,17 @@ void DemSystem::rebuild(double t) {
             }
         }
     }
-    freshPairs.history.assign(freshPairs.size(), ContactHistory{});
-    freshWalls.history.assign(freshWalls.size(), ContactHistory{});
+    assignWithSlack(freshPairs.history, freshPairs.size(), ContactHistory{});
+    assignWithSlack(freshWalls.history, freshWalls.size(), ContactHistory{});
     mergeHistory(freshPairs, pairs_);
     mergeHistory(freshWalls, wallPairs_);
-    pairs_ = std::move(freshPairs);
-    wallPairs_ = std::move(freshWalls);
+    std::swap(pairs_, freshPairs_);
+    std::swap(wallPairs_, freshWalls_);
     pairs_.resizeResults();
     wallPairs_.resizeResults();
+    // The next rebuild fills the old lists: as large as these, it allocates nothing.
+    freshPairs_.reserve(pairs_.size());
+    freshWalls_.reserve(wallPairs_.size());
 
     positionAtBuild_.assign(f_.position.begin(), f_.position.end());
     for (std::size_t w = 0; w < walls_.size(); ++w)

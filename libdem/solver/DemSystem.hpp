@@ -190,6 +190,8 @@ private:
         std::size_t size() const { return first.size(); }
         void resizeResults();
         void clear();
+        /// Room for n candidates in every array (WorkArrays.hpp).
+        void reserve(std::size_t n);
     };
 
     void checkBodies(const ParticleSet& bodies) const;
@@ -245,6 +247,10 @@ private:
     // Contact search.
     BodyGrid grid_;
     Candidates pairs_, wallPairs_;
+    /// The lists a rebuild fills, swapped with pairs_ and wallPairs_ (the old lists are the
+    /// next rebuild's arrays: no allocation once they are large enough).
+    Candidates freshPairs_, freshWalls_;
+    std::vector<std::int32_t> js_; ///< one body's partners during a rebuild
     bool needRebuild_ = true;
     std::vector<Vector> positionAtBuild_;
     std::vector<Vector> wallShiftAtBuild_;
