@@ -103,3 +103,15 @@ T parallelSum(Index n, bool parallel, const Body& body) {
 }
 
 } // namespace fvp
+
+// The former loop pragma, kept so that loops written with it still build:
+//     const bool fvpParallel = useThreads(n);
+//     FVP_OMP_PARALLEL_FOR
+//     for (Label i = 0; i < n; ++i) ...
+// It enters a parallel region even when the loop runs serially, which allocates the team (see
+// above; tests/allocation/test_stepAllocations.cpp fails on a step that does): use parallelFor.
+#ifdef _OPENMP
+#define FVP_OMP_PARALLEL_FOR _Pragma("omp parallel for schedule(static) if(fvpParallel)")
+#else
+#define FVP_OMP_PARALLEL_FOR
+#endif
