@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "libcore/util/OpenMP.hpp"
+#include "libcore/util/WorkArrays.hpp"
 
 namespace fvp {
 
@@ -132,17 +133,16 @@ void CellList::build(std::span<const Vector> positions, double cellSize, const P
 
     // 3. Cell of every particle (independent per particle).
     const auto nl = static_cast<Label>(n);
-    const bool fvpParallel = useThreads(nl);
-    FVP_OMP_PARALLEL_FOR
-    for (Label i = 0; i < nl; ++i)
+    parallelFor(nl, useThreads(nl), [&](Label i) {
         cellOfParticle_[static_cast<std::size_t>(i)] =
             cellIndex(coordsOfPoint(positions[static_cast<std::size_t>(i)]));
+    });
 
     // 4. Counting sort by cell; the scatter walks particles in index order, so each cell's
     //    range is ascending. cellStart_[c] is used as the write cursor of cell c and shifted
     //    back afterwards.
     const auto nc = static_cast<std::size_t>(numCells_);
-    cellStart_.assign(nc + 1, 0);
+    assignWithSlack(cellStart_, nc + 1, Label{0});
     for (std::size_t i = 0; i < n; ++i)
         ++cellStart_[static_cast<std::size_t>(cellOfParticle_[i]) + 1];
     for (std::size_t c = 0; c < nc; ++c)

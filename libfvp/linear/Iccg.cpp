@@ -2,6 +2,7 @@
 
 #include "libcore/error/Error.hpp"
 #include "libcore/util/OpenMP.hpp"
+#include "libcore/util/WorkArrays.hpp"
 
 #include <fmt/format.h>
 
@@ -53,19 +54,19 @@ Iccg::Iccg(const ModelChoice& choice)
                          "those between blocks)");
 }
 
-void Iccg::updateMatrix(const SparseMatrix& A) {
-    if (!reuseFactor_ || A_ == nullptr || A.rows() != static_cast<Eigen::Index>(invDiag_.size())) {
-        setMatrix(A);
+void Iccg::doUpdateMatrix(const SparseMatrixView& A) {
+    if (!reuseFactor_ || !A_ || A.rows() != static_cast<Eigen::Index>(invDiag_.size())) {
+        doSetMatrix(A);
         return;
     }
-    A_ = nullptr;
+    A_.reset();
     linear::checkMatrix(A, name());
     linear::requireFinite(A, name());
-    A_ = &A;
+    A_.emplace(A);
 }
 
-void Iccg::setMatrix(const SparseMatrix& A) {
-    A_ = nullptr;
+void Iccg::doSetMatrix(const SparseMatrixView& A) {
+    A_.reset();
     linear::checkMatrix(A, name());
     linear::requireFinite(A, name());
     const auto n = static_cast<std::size_t>(A.rows());
@@ -80,7 +81,7 @@ void Iccg::setMatrix(const SparseMatrix& A) {
     blockStart_.resize(nBlocks + 1);
     for (std::size_t b = 0; b <= nBlocks; ++b)
         blockStart_[b] = static_cast<StorageIndex>(b * n / nBlocks);
-    rowBlock_.resize(n);
+    resizeWithSlack(rowBlock_, n);
     for (std::size_t b = 0; b < nBlocks; ++b)
         std::fill(rowBlock_.begin() + blockStart_[b], rowBlock_.begin() + blockStart_[b + 1],
                   static_cast<StorageIndex>(b));
@@ -103,7 +104,7 @@ void Iccg::setMatrix(const SparseMatrix& A) {
 
     // Lower triangle of A in compressed rows: count, prefix sum, fill in column order (so every
     // row comes out in ascending column order, its diagonal last).
-    rowStart_.assign(n + 1, 0);
+    assignWithSlack(rowStart_, n + 1, StorageIndex{0});
     for (std::size_t j = 0; j < n; ++j) {
         const std::size_t jo = oldOf(j);
         for (StorageIndex p = outer[jo]; p < outer[jo + 1]; ++p) {
@@ -115,10 +116,10 @@ void Iccg::setMatrix(const SparseMatrix& A) {
     for (std::size_t i = 0; i < n; ++i)
         rowStart_[i + 1] += rowStart_[i];
     const auto nnz = static_cast<std::size_t>(rowStart_[n]);
-    col_.resize(nnz);
-    lowerA_.resize(nnz);
-    val_.resize(nnz);
-    cursor_.assign(rowStart_.begin(), rowStart_.end() - 1);
+    resizeWithSlack(col_, nnz);
+    resizeWithSlack(lowerA_, nnz);
+    resizeWithSlack(val_, nnz);
+    assignWithSlack(cursor_, rowStart_.begin(), rowStart_.end() - 1);
     for (std::size_t j = 0; j < n; ++j) {
         const std::size_t jo = oldOf(j);
         for (StorageIndex p = outer[jo]; p < outer[jo + 1]; ++p) {
@@ -142,16 +143,16 @@ void Iccg::setMatrix(const SparseMatrix& A) {
     }
 
     // The transpose's pattern: row k of L^T holds the rows i > k of L's column k, ascending.
-    upperStart_.assign(n + 1, 0);
+    assignWithSlack(upperStart_, n + 1, StorageIndex{0});
     for (std::size_t i = 0; i < n; ++i)
         for (auto e = static_cast<std::size_t>(rowStart_[i]);
              e + 1 < static_cast<std::size_t>(rowStart_[i + 1]); ++e)
             ++upperStart_[static_cast<std::size_t>(col_[e]) + 1];
     for (std::size_t i = 0; i < n; ++i)
         upperStart_[i + 1] += upperStart_[i];
-    upperCol_.resize(static_cast<std::size_t>(upperStart_[n]));
-    upperFrom_.resize(upperCol_.size());
-    cursor_.assign(upperStart_.begin(), upperStart_.end() - 1);
+    resizeWithSlack(upperCol_, static_cast<std::size_t>(upperStart_[n]));
+    resizeWithSlack(upperFrom_, upperCol_.size());
+    assignWithSlack(cursor_, upperStart_.begin(), upperStart_.end() - 1);
     for (std::size_t i = 0; i < n; ++i)
         for (auto e = static_cast<std::size_t>(rowStart_[i]);
              e + 1 < static_cast<std::size_t>(rowStart_[i + 1]); ++e) {
@@ -160,9 +161,9 @@ void Iccg::setMatrix(const SparseMatrix& A) {
             upperFrom_[at] = static_cast<StorageIndex>(e);
         }
 
-    invDiag_.resize(n);
-    mark_.resize(n);
-    pos_.resize(n);
+    resizeWithSlack(invDiag_, n);
+    resizeWithSlack(mark_, n);
+    resizeWithSlack(pos_, n);
     double alpha = 0.0;
     int retries = 0;
     while (!factorise(alpha)) {
@@ -173,17 +174,17 @@ void Iccg::setMatrix(const SparseMatrix& A) {
         alpha = retries == 0 ? firstShift : 2.0 * alpha;
         ++retries;
     }
-    upperVal_.resize(upperFrom_.size());
+    resizeWithSlack(upperVal_, upperFrom_.size());
     for (std::size_t a = 0; a < upperFrom_.size(); ++a)
         upperVal_[a] = val_[static_cast<std::size_t>(upperFrom_[a])];
     lastShift_ = alpha;
     if (alpha > 0.0)
         ++shiftCount_;
     countSetup();
-    A_ = &A;
+    A_.emplace(A);
 }
 
-void Iccg::numberDomains(const SparseMatrix& A) {
+void Iccg::numberDomains(const SparseMatrixView& A) {
     const auto n = static_cast<std::size_t>(A.rows());
     if (n < minDomainRows)
         return; // too small to pay for two threads: one range, the identity numbering
@@ -236,11 +237,11 @@ bool Iccg::factorise(double alpha) {
     failedInBlock_.assign(nBlocks, -1);
     // Blocks touch disjoint rows and columns of val_, invDiag_, mark_ and pos_.
     const bool fvpParallel = nBlocks > 1 && useThreads(static_cast<long>(invDiag_.size()));
-    FVP_OMP_PARALLEL_FOR
-    for (long b = 0; b < static_cast<long>(nBlocks); ++b)
+    parallelFor(static_cast<long>(nBlocks), fvpParallel, [&](long b) {
         failedInBlock_[static_cast<std::size_t>(b)] =
             factoriseRows(alpha, static_cast<std::size_t>(blockStart_[static_cast<std::size_t>(b)]),
                           static_cast<std::size_t>(blockStart_[static_cast<std::size_t>(b) + 1]));
+    });
     failedRow_ = -1;
     for (const long row : failedInBlock_) // the first failure in row order
         if (row >= 0) {
@@ -284,56 +285,51 @@ long Iccg::factoriseRows(double alpha, std::size_t first, std::size_t last) {
     return -1;
 }
 
-void Iccg::Ic0::apply(const DenseVector& r, DenseVector& z) const {
+void Iccg::Ic0::apply(const VectorView& r, MutableVectorView z) const {
     const auto& start = s_.blockStart_;
     const auto nBlocks = static_cast<long>(start.size()) - 1;
     const std::size_t n = s_.invDiag_.size();
     const auto separator = static_cast<std::size_t>(s_.separatorStart_);
     const bool fvpParallel = nBlocks > 1 && useThreads(static_cast<long>(n));
-    if (z.size() != r.size())
-        z.resize(r.size());
-    // With domains: 2 the factor is that of P A P^T: y = P r, solve, z = P^T y.
+    // With domains: 2 the factor is that of P A P^T: y = P r, solve, z = P^T y. Else the
+    // substitutions run in place on z.
     const bool permuted = !s_.perm_.empty();
-    DenseVector& y = permuted ? s_.permuted_ : z;
+    double* y = z.data();
     if (permuted) {
-        if (y.size() != r.size())
-            y.resize(r.size());
+        resizeWithSlack(s_.permuted_, n);
+        y = s_.permuted_.data();
         for (std::size_t k = 0; k < n; ++k)
-            y[static_cast<Eigen::Index>(k)] = r[static_cast<Eigen::Index>(s_.perm_[k])];
+            y[k] = r[static_cast<Eigen::Index>(s_.perm_[k])];
     } else {
-        y = r;
+        z = r;
     }
     const auto range = [&](long b) {
         return std::pair{static_cast<std::size_t>(start[static_cast<std::size_t>(b)]),
                          static_cast<std::size_t>(start[static_cast<std::size_t>(b) + 1])};
     };
-    double* v = y.data();
     if (separator == n) {
         // Blocks only (or one range): each block's two substitutions on its own.
-        FVP_OMP_PARALLEL_FOR
-        for (long b = 0; b < nBlocks; ++b) {
+        parallelFor(nBlocks, fvpParallel, [&](long b) {
             const auto [first, last] = range(b);
-            forward(v, first, last);
-            backward(v, first, last);
-        }
+            forward(y, first, last);
+            backward(y, first, last);
+        });
     } else {
         // The halves, then the separator, which reads both; backwards in the reverse order.
-        FVP_OMP_PARALLEL_FOR
-        for (long b = 0; b < nBlocks; ++b) {
+        parallelFor(nBlocks, fvpParallel, [&](long b) {
             const auto [first, last] = range(b);
-            forward(v, first, last);
-        }
-        forward(v, separator, n);
-        backward(v, separator, n);
-        FVP_OMP_PARALLEL_FOR
-        for (long b = 0; b < nBlocks; ++b) {
+            forward(y, first, last);
+        });
+        forward(y, separator, n);
+        backward(y, separator, n);
+        parallelFor(nBlocks, fvpParallel, [&](long b) {
             const auto [first, last] = range(b);
-            backward(v, first, last);
-        }
+            backward(y, first, last);
+        });
     }
     if (permuted)
         for (std::size_t k = 0; k < n; ++k)
-            z[static_cast<Eigen::Index>(s_.perm_[k])] = y[static_cast<Eigen::Index>(k)];
+            z[static_cast<Eigen::Index>(s_.perm_[k])] = y[k];
 }
 
 void Iccg::Ic0::forward(double* y, std::size_t first, std::size_t last) const {
@@ -383,7 +379,7 @@ void Iccg::Ic0::backward(double* y, std::size_t first, std::size_t last) const {
     }
 }
 
-LinearSolveReport Iccg::solve(const DenseVector& b, DenseVector& x) {
+LinearSolveReport Iccg::doSolve(const VectorView& b, MutableVectorView x) {
     linear::prepareSolve(A_, b, x, name());
     const Ic0 preconditioner(*this);
     return linear::preconditionedCg(*A_, b, x, preconditioner, controls_.tolerance,
@@ -391,7 +387,8 @@ LinearSolveReport Iccg::solve(const DenseVector& b, DenseVector& x) {
 }
 
 Iccg::Factor Iccg::factor() const {
-    FVP_CHECK(A_ != nullptr, InternalError("iccg: factor() before setMatrix()", "fvpLinearSolver"));
+    FVP_CHECK(A_.has_value(),
+              InternalError("iccg: factor() before setMatrix()", "fvpLinearSolver"));
     const auto n = static_cast<Eigen::Index>(invDiag_.size());
     return Factor(n, n, static_cast<Eigen::Index>(val_.size()), rowStart_.data(), col_.data(),
                   val_.data());

@@ -102,11 +102,6 @@ public:
 
     explicit Iccg(const ModelChoice& choice);
 
-    void setMatrix(const SparseMatrix& A) override;
-    /// With reuseFactor: take A and keep the factor of the last setMatrix (A of its size, else
-    /// setMatrix(A)); without: setMatrix(A).
-    void updateMatrix(const SparseMatrix& A) override;
-    LinearSolveReport solve(const DenseVector& b, DenseVector& x) override;
     double tolerance() const override { return controls_.tolerance; }
     long maxIterations() const { return controls_.maxIterations; }
 
@@ -126,10 +121,16 @@ public:
     const std::vector<StorageIndex>& rangeStarts() const { return blockStart_; }
 
 private:
+    void doSetMatrix(const SparseMatrixView& A) override;
+    /// With reuseFactor: take A and keep the factor of the last setMatrix (A of its size, else
+    /// setMatrix(A)); without: setMatrix(A).
+    void doUpdateMatrix(const SparseMatrixView& A) override;
+    LinearSolveReport doSolve(const VectorView& b, MutableVectorView x) override;
+
     class Ic0 final : public linear::Preconditioner {
     public:
         explicit Ic0(const Iccg& s) : s_(s) {}
-        void apply(const DenseVector& r, DenseVector& z) const override;
+        void apply(const VectorView& r, MutableVectorView z) const override;
 
     private:
         /// L y = r on the rows [first, last), in place (y holds r there on entry).
@@ -141,7 +142,7 @@ private:
 
     /// domains: 2: perm_, invPerm_, blockStart_ (the two halves) and separatorStart_ for A's
     /// pattern; leaves the identity numbering (perm_ empty) for a small or uncoupled matrix.
-    void numberDomains(const SparseMatrix& A);
+    void numberDomains(const SparseMatrixView& A);
 
     /// Factorise A + alpha diag(A) into val_; false (and failedRow_) at the first pivot <= 0.
     bool factorise(double alpha);
@@ -149,7 +150,7 @@ private:
     long factoriseRows(double alpha, std::size_t first, std::size_t last);
 
     linear::SolverControls controls_;
-    const SparseMatrix* A_ = nullptr;
+    std::optional<SparseMatrixView> A_; ///< the matrix of the last setMatrix or updateMatrix
     // Lower triangle of A in compressed rows (ascending columns, diagonal last in each row).
     std::vector<StorageIndex> rowStart_, col_;
     std::vector<double> lowerA_;  ///< values of A's lower triangle
@@ -166,7 +167,7 @@ private:
     std::vector<StorageIndex> invPerm_; ///< A's row i is factor row invPerm_[i]
     StorageIndex separatorStart_ = 0;   ///< first separator row (n: none)
     std::vector<std::uint8_t> separatorMark_;
-    mutable DenseVector permuted_;         ///< P r, then the solution, in apply()
+    mutable std::vector<double> permuted_; ///< P r, then the solution, in apply()
     std::vector<StorageIndex> blockStart_; ///< first row of each block, then n
     std::vector<StorageIndex> rowBlock_;   ///< block of each row
     std::vector<long> failedInBlock_;      ///< per block: first row with a pivot <= 0, or -1

@@ -2,6 +2,7 @@
 
 #include "libcore/error/Error.hpp"
 #include "libcore/util/OpenMP.hpp"
+#include "libcore/util/WorkArrays.hpp"
 #include "libfvp/kernel/Kernel.hpp"
 
 #include <Eigen/Dense>
@@ -73,13 +74,11 @@ Label gradientLoop(const Stencil& s, const OperatorCoefficients& c, std::span<co
     const Lists l(s);
     const Members in(s, Sum::Pressure);
     const Label n = s.size();
-    Label fallbacks = 0;
-    // Integer counts add associatively: the reduction is thread-count independent.
-#pragma omp parallel for schedule(static) reduction(+ : fallbacks) if (useThreads(n))
-    for (Label i = 0; i < n; ++i) {
+    // Integer counts add associatively: the sum is thread-count independent.
+    return parallelSum<Label>(n, useThreads(n), [&](Label i) -> Label {
         if (!in(i)) {
             out[at(i)] = Vector::Zero();
-            continue;
+            return 0;
         }
         const double phiI = phi[at(i)];
         const auto rowFactor = factor(i);
@@ -119,13 +118,13 @@ Label gradientLoop(const Stencil& s, const OperatorCoefficients& c, std::span<co
                 // Truncated stencil (free surface, wall with dummy excluded): B_i is near
                 // singular and its inverse would amplify noise; METHOD §12 falls back to diff.
                 out[at(i)] = (sign * c.gradient) * sum;
-                ++fallbacks;
+                return 1;
             }
         } else {
             out[at(i)] = (sign * c.gradient) * sum;
         }
-    }
-    return fallbacks;
+        return 0;
+    });
 }
 
 template <class PairFactor>
@@ -186,16 +185,16 @@ void pairWeights(const Kernel& kernel, const NeighbourList& neighbours, std::spa
     // unordered pair, on i -> j with j > i, and copied to j -> i. Both directions hold the same
     // distance bitwise (the neighbour list squares the components of x_j - x_i, or of its
     // periodic image), so the copy is the value the kernel would give.
-#pragma omp parallel for schedule(static) if (useThreads(np))
-    for (Label i = 0; i < np; ++i)
+    parallelFor(np, useThreads(np), [&](Label i) {
         for (std::size_t k = at(offsets[at(i)]); k < at(offsets[at(i) + 1]); ++k)
             if (indices[k] > i)
                 w[k] = kernel.weight(r[k]);
+    });
     // Rows list their neighbours in ascending order, so the reverse pairs j -> i (j > i) are
     // met in the order of their rows' entries when i ascends: one cursor per row finds them
     // without a search. A row's entries below its cursor were copied; the rest of its lower
     // entries (a pair whose reverse is missing, in a list that is not symmetric) are evaluated.
-    cursor.assign(offsets.begin(), offsets.end() - 1);
+    assignWithSlack(cursor, offsets.begin(), offsets.end() - 1);
     for (Label i = 0; i < np; ++i)
         for (std::size_t k = at(offsets[at(i)]); k < at(offsets[at(i) + 1]); ++k) {
             const Label j = indices[k];
@@ -205,10 +204,10 @@ void pairWeights(const Kernel& kernel, const NeighbourList& neighbours, std::spa
             if (c < offsets[at(j) + 1] && indices[at(c)] == i)
                 w[at(c++)] = w[k];
         }
-#pragma omp parallel for schedule(static) if (useThreads(np))
-    for (Label i = 0; i < np; ++i)
+    parallelFor(np, useThreads(np), [&](Label i) {
         for (std::size_t k = at(cursor[at(i)]); k < at(offsets[at(i) + 1]) && indices[k] <= i; ++k)
             w[k] = kernel.weight(r[k]);
+    });
 }
 
 void inverseDistances(const NeighbourList& neighbours, const OperatorCoefficients& c,
@@ -216,9 +215,8 @@ void inverseDistances(const NeighbourList& neighbours, const OperatorCoefficient
     checkSize(invR, neighbours.totalPairs(), "the inverse-distance array");
     const std::span<const double> r = neighbours.distances();
     const auto pairs = static_cast<Label>(r.size());
-#pragma omp parallel for schedule(static) if (useThreads(pairs / 40))
-    for (Label k = 0; k < pairs; ++k)
-        invR[at(k)] = inverseDistance(r[at(k)], c);
+    parallelFor(pairs, useThreads(pairs / 40),
+                [&](Label k) { invR[at(k)] = inverseDistance(r[at(k)], c); });
 }
 
 void numberDensity(const Stencil& s, std::span<double> n) {
@@ -226,15 +224,14 @@ void numberDensity(const Stencil& s, std::span<double> n) {
     checkSize(n, np, "the number-density array");
     const Lists l(s);
     const Members in(s, Sum::NumberDensity);
-#pragma omp parallel for schedule(static) if (useThreads(np))
-    for (Label i = 0; i < np; ++i) {
+    parallelFor(np, useThreads(np), [&](Label i) {
         double sum = 0.0;
         if (in(i))
             for (std::size_t k = l.begin(i); k < l.end(i); ++k)
                 if (in(l.indices[k]))
                     sum += l.weights[k];
         n[at(i)] = sum;
-    }
+    });
 }
 
 GradientStats gradient(const Stencil& s, const OperatorCoefficients& c, GradientForm form,
@@ -273,8 +270,7 @@ void divergence(const Stencil& s, const OperatorCoefficients& c, std::span<const
     checkSize(div, n, "the divergence array");
     const Lists l(s);
     const Members in(s, Sum::Pressure);
-#pragma omp parallel for schedule(static) if (useThreads(n))
-    for (Label i = 0; i < n; ++i) {
+    parallelFor(n, useThreads(n), [&](Label i) {
         double sum = 0.0;
         if (in(i)) {
             const Vector& uI = u[at(i)];
@@ -285,7 +281,7 @@ void divergence(const Stencil& s, const OperatorCoefficients& c, std::span<const
             }
         }
         div[at(i)] = c.gradient * sum;
-    }
+    });
 }
 
 void laplacian(const Stencil& s, const OperatorCoefficients& c, Sum set,
@@ -295,8 +291,7 @@ void laplacian(const Stencil& s, const OperatorCoefficients& c, Sum set,
     checkSize(lap, n, "the Laplacian array");
     const Lists l(s);
     const Members in(s, set);
-#pragma omp parallel for schedule(static) if (useThreads(n))
-    for (Label i = 0; i < n; ++i) {
+    parallelFor(n, useThreads(n), [&](Label i) {
         double sum = 0.0;
         if (in(i)) {
             const double phiI = phi[at(i)];
@@ -307,7 +302,7 @@ void laplacian(const Stencil& s, const OperatorCoefficients& c, Sum set,
             }
         }
         lap[at(i)] = c.laplacian * sum;
-    }
+    });
 }
 
 void ppeCoefficients(const Stencil& s, const OperatorCoefficients& c, std::span<const double> rho,
@@ -317,8 +312,7 @@ void ppeCoefficients(const Stencil& s, const OperatorCoefficients& c, std::span<
     checkSize(a, s.neighbours().totalPairs(), "the PPE coefficient array");
     const Lists l(s);
     const Members in(s, Sum::Pressure);
-#pragma omp parallel for schedule(static) if (useThreads(n))
-    for (Label i = 0; i < n; ++i) {
+    parallelFor(n, useThreads(n), [&](Label i) {
         const bool inI = in(i);
         const pair::RowDensityWeight densityWeight(rho[at(i)]);
         for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
@@ -327,7 +321,7 @@ void ppeCoefficients(const Stencil& s, const OperatorCoefficients& c, std::span<
                        ? pair::ppeCoefficientOf(c, l.geometry(k, c), densityWeight(rho[at(j)]))
                        : 0.0;
         }
-    }
+    });
 }
 
 void ppeOperator(const Stencil& s, const OperatorCoefficients& c, std::span<const double> rho,
@@ -338,8 +332,7 @@ void ppeOperator(const Stencil& s, const OperatorCoefficients& c, std::span<cons
     checkSize(out, n, "the PPE operator array");
     const Lists l(s);
     const Members in(s, Sum::Pressure);
-#pragma omp parallel for schedule(static) if (useThreads(n))
-    for (Label i = 0; i < n; ++i) {
+    parallelFor(n, useThreads(n), [&](Label i) {
         double sum = 0.0;
         if (in(i)) {
             for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
@@ -350,7 +343,7 @@ void ppeOperator(const Stencil& s, const OperatorCoefficients& c, std::span<cons
             }
         }
         out[at(i)] = sum;
-    }
+    });
 }
 
 void viscousCoefficients(const Stencil& s, const OperatorCoefficients& c, WallSlip slip,
@@ -361,8 +354,7 @@ void viscousCoefficients(const Stencil& s, const OperatorCoefficients& c, WallSl
     const Sum set = viscousSum(slip);
     const Lists l(s);
     const Members in(s, set);
-#pragma omp parallel for schedule(static) if (useThreads(n))
-    for (Label i = 0; i < n; ++i) {
+    parallelFor(n, useThreads(n), [&](Label i) {
         const bool inI = in(i);
         const pair::RowHarmonicMean muIJ(mu[at(i)]);
         for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
@@ -370,7 +362,7 @@ void viscousCoefficients(const Stencil& s, const OperatorCoefficients& c, WallSl
             cij[k] = inI && in(j) ? pair::viscousCoefficientOf(c, l.geometry(k, c), muIJ(mu[at(j)]))
                                   : 0.0;
         }
-    }
+    });
 }
 
 void viscousTerm(const Stencil& s, const OperatorCoefficients& c, WallSlip slip,
@@ -382,8 +374,7 @@ void viscousTerm(const Stencil& s, const OperatorCoefficients& c, WallSlip slip,
     const Sum set = viscousSum(slip);
     const Lists l(s);
     const Members in(s, set);
-#pragma omp parallel for schedule(static) if (useThreads(n))
-    for (Label i = 0; i < n; ++i) {
+    parallelFor(n, useThreads(n), [&](Label i) {
         Vector sum = Vector::Zero();
         if (in(i)) {
             const Vector& uI = u[at(i)];
@@ -396,7 +387,7 @@ void viscousTerm(const Stencil& s, const OperatorCoefficients& c, WallSlip slip,
             }
         }
         out[at(i)] = sum;
-    }
+    });
 }
 
 void viscousTerm(const Stencil& s, std::span<const double> cij, std::span<const Vector> u,
@@ -406,8 +397,7 @@ void viscousTerm(const Stencil& s, std::span<const double> cij, std::span<const 
     checkSize(u, n, "the velocity array");
     checkSize(out, n, "the viscous-term array");
     const Lists l(s);
-#pragma omp parallel for schedule(static) if (useThreads(n))
-    for (Label i = 0; i < n; ++i) {
+    parallelFor(n, useThreads(n), [&](Label i) {
         Vector sum = Vector::Zero();
         const Vector& uI = u[at(i)];
         // c_ij = 0 outside the viscous sum: skipping those pairs is what the other overload's
@@ -416,7 +406,7 @@ void viscousTerm(const Stencil& s, std::span<const double> cij, std::span<const 
             if (cij[k] != 0.0)
                 sum += cij[k] * (u[at(l.indices[k])] - uI);
         out[at(i)] = sum;
-    }
+    });
 }
 
 void numberDensityRate(const Stencil& s, const Kernel& kernel, const OperatorCoefficients& c,
@@ -426,8 +416,7 @@ void numberDensityRate(const Stencil& s, const Kernel& kernel, const OperatorCoe
     checkSize(rate, n, "the number-density-rate array");
     const Lists l(s);
     const Members in(s, Sum::NumberDensity);
-#pragma omp parallel for schedule(static) if (useThreads(n))
-    for (Label i = 0; i < n; ++i) {
+    parallelFor(n, useThreads(n), [&](Label i) {
         double sum = 0.0;
         if (in(i)) {
             const Vector& uI = u[at(i)];
@@ -439,7 +428,7 @@ void numberDensityRate(const Stencil& s, const Kernel& kernel, const OperatorCoe
             }
         }
         rate[at(i)] = sum;
-    }
+    });
 }
 
 } // namespace ops

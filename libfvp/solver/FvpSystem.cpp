@@ -6,6 +6,7 @@
 #include "libcore/util/OpenMP.hpp"
 #include "libcore/util/Strings.hpp"
 #include "libcore/util/Timers.hpp"
+#include "libcore/util/WorkArrays.hpp"
 #include "libfvp/particles/ParticleType.hpp"
 
 #include <fmt/format.h>
@@ -24,6 +25,11 @@ inline std::size_t at(Label i) {
 }
 
 constexpr const char* prefix = "particles";
+
+/// The storage of v as the linear solvers' vector (no copy).
+Eigen::Map<DenseVector> asVector(std::vector<double>& v) {
+    return Eigen::Map<DenseVector>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
 
 std::vector<std::string> splitLines(const std::string& s) {
     std::vector<std::string> out;
@@ -53,8 +59,7 @@ void numberDensityOver(const NeighbourList& nl, std::span<const std::int32_t> ty
     const auto offsets = nl.offsets();
     const auto idx = nl.indices();
     const bool fvpParallel = useThreads(static_cast<long>(n));
-    FVP_OMP_PARALLEL_FOR
-    for (std::size_t i = 0; i < n; ++i) {
+    parallelFor(n, fvpParallel, [&](std::size_t i) {
         double s = 0.0;
         if (enters(Sum::NumberDensity, type[i]))
             for (Label q = offsets[i]; q < offsets[i + 1]; ++q) {
@@ -63,7 +68,7 @@ void numberDensityOver(const NeighbourList& nl, std::span<const std::int32_t> ty
                     s += kernel.weight(box.minimumImage(x[j] - x[i]).norm());
             }
         out[i] = s;
-    }
+    });
 }
 
 } // namespace
@@ -105,6 +110,19 @@ inline bool FvpSystem::moves(Label i) const {
     const std::int32_t t = f_->type[at(i)];
     return t == static_cast<std::int32_t>(ParticleType::Fluid) ||
            t == static_cast<std::int32_t>(ParticleType::Solid);
+}
+
+void FvpStepReport::clear() {
+    std::vector<long> iterations = std::move(pressureIterations);
+    std::vector<double> residuals = std::move(pressureResiduals);
+    std::string limited = std::move(limitedBy);
+    *this = FvpStepReport{};
+    iterations.clear();
+    residuals.clear();
+    limited.clear();
+    pressureIterations = std::move(iterations);
+    pressureResiduals = std::move(residuals);
+    limitedBy = std::move(limited);
 }
 
 FluidState readFluidState(const StateReader& state) {
@@ -235,6 +253,8 @@ FvpSystem::FvpSystem(FvpSettings settings, FluidState fluid, double maxDeltaT, T
     rho_.assign(n, settings_.density);
     mu_.assign(n, settings_.viscosity);
     forces_.assign(groups_.size(), BoundaryForce{});
+    report_.pressureIterations.reserve(static_cast<std::size_t>(settings_.nCorrectors));
+    report_.pressureResiduals.reserve(static_cast<std::size_t>(settings_.nCorrectors));
 }
 
 FvpSystem::~FvpSystem() = default;
@@ -329,9 +349,9 @@ void FvpSystem::buildNeighbours(std::span<const Vector> x, bool newOrder) {
     for (std::size_t i = 0; i < n; ++i)
         active_[i] = f_->type[i] != static_cast<std::int32_t>(ParticleType::Inactive) ? 1 : 0;
     verlet_.update(x, kernel_->cutoff(), box_, active_);
-    w_.resize(at(neighbours().totalPairs()));
+    resizeWithSlack(w_, at(neighbours().totalPairs()));
     ops::pairWeights(*kernel_, neighbours(), w_, weightCursor_);
-    invR_.resize(w_.size());
+    resizeWithSlack(invR_, w_.size());
     ops::inverseDistances(neighbours(), coeffs_, invR_);
     viscousCoefficientsCurrent_ = false;
     if (settings_.pressureOrderingBands && (newOrder || spatialOrder_.order().size() != n))
@@ -343,13 +363,12 @@ void FvpSystem::detectSurface() {
     const std::size_t n = at(particles_.size());
     n_.resize(n);
     ops::numberDensity(st, n_);
-    std::vector<double> nSurface;
     double n0s = kernel_->n0();
     Label latticeNeighbours = kernel_->lattice().neighbours;
     std::span<const double> nDetect = n_;
     if (surfaceKernel_) {
-        numberDensityOver(neighbours(), f_->type, *surfaceKernel_, box_, xStar_, nSurface);
-        nDetect = nSurface;
+        numberDensityOver(neighbours(), f_->type, *surfaceKernel_, box_, xStar_, nSurface_);
+        nDetect = nSurface_;
         n0s = surfaceKernel_->n0();
         latticeNeighbours = surfaceKernel_->lattice().neighbours;
     }
@@ -361,12 +380,11 @@ void FvpSystem::detectSurface() {
     const auto sep = neighbours().separations();
     const double dl = constants_.spacing;
     const bool fvpParallel = useThreads(static_cast<long>(n));
-    FVP_OMP_PARALLEL_FOR
-    for (std::size_t i = 0; i < n; ++i) {
+    parallelFor(n, fvpParallel, [&](std::size_t i) {
         const std::int32_t t = f_->type[i];
         if (!enters(Sum::Pressure, t)) {
             surface_[i] = 0;
-            continue;
+            return;
         }
         bool flagged = nDetect[i] < settings_.beta * n0s;
         if (flagged && settings_.neighbourRatio > 0) {
@@ -389,7 +407,7 @@ void FvpSystem::detectSurface() {
             flagged = sw <= 0.0 || m.norm() / sw > settings_.centroidShift * dl;
         }
         surface_[i] = flagged ? 1 : 0;
-    }
+    });
     Label count = 0;
     for (std::size_t i = 0; i < n; ++i)
         count += surface_[i];
@@ -422,7 +440,7 @@ void FvpSystem::provisionalVelocity(double dt, std::span<const Vector> uStar) {
     const Stencil st(neighbours(), w_, f_->type, invR_);
     if (settings_.viscosityTreatment != ViscosityTreatment::None && settings_.viscosity > 0.0) {
         // The coefficients serve the implicit solve of this corrector too (solveVelocity).
-        c_.resize(w_.size());
+        resizeWithSlack(c_, w_.size());
         ops::viscousCoefficients(st, coeffs_, settings_.wallSlip, mu_, c_);
         viscousCoefficientsCurrent_ = true;
         ops::viscousTerm(st, c_, uStar, visc_);
@@ -492,7 +510,8 @@ void FvpSystem::ppeSource(double dt, long corrector) {
     };
     switch (kind) {
     case PpeSource::DivPaper: {
-        std::vector<Vector> u(uStart_);
+        std::vector<Vector>& u = sourceWork_;
+        u.assign(uStart_.begin(), uStart_.end());
         for (std::size_t i = 0; i < n; ++i)
             if (!moves(static_cast<Label>(i)))
                 u[i] = normalVelocity(i);
@@ -516,7 +535,8 @@ void FvpSystem::ppeSource(double dt, long corrector) {
     }
     case PpeSource::Pnd: {
         if (corrector == 0) {
-            std::vector<Vector> x(xStart_);
+            std::vector<Vector>& x = sourceWork_;
+            x.assign(xStart_.begin(), xStart_.end());
             for (std::size_t i = 0; i < n; ++i)
                 x[i] = moves(static_cast<Label>(i)) ? Vector(xStart_[i] + dt * uTilde_[i])
                                                     : f_->position[i];
@@ -528,7 +548,8 @@ void FvpSystem::ppeSource(double dt, long corrector) {
     }
     case PpeSource::Hs:
     case PpeSource::HsEcs: {
-        std::vector<double> rate(n);
+        std::vector<double>& rate = rate_;
+        rate.resize(n);
         ops::numberDensityRate(st, *kernel_, coeffs_, uTilde_, rate);
         if (kind == PpeSource::HsEcs && corrector == 0)
             densityOn(xStart_, nStart_);
@@ -570,7 +591,7 @@ void FvpSystem::solvePressure(double dt, double t, long stepIndex, long correcto
     const Stencil st(neighbours(), w_, pressureTypes_, invR_);
     {
         auto scope = timedScope(timers_, "assembly");
-        a_.resize(w_.size());
+        resizeWithSlack(a_, w_.size());
         ops::ppeCoefficients(st, coeffs_, rho_, a_);
         unknown_.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
@@ -587,8 +608,8 @@ void FvpSystem::solvePressure(double dt, double t, long stepIndex, long correcto
         diag_.assign(n, settings_.compressibility / (dt * dt));
         assembleSymmetric(neighbours(), pressureMap_, a_, diag_, A_, assemblyScratch_);
         const int m = pressureMap_.size();
-        b_.resize(m);
-        x_.resize(m);
+        resizeWithSlack(b_, at(m));
+        resizeWithSlack(x_, at(m));
         for (int k = 0; k < m; ++k) {
             const std::size_t i = at(pressureMap_.particle(k));
             b_[k] = -source_[i];
@@ -604,15 +625,15 @@ void FvpSystem::solvePressure(double dt, double t, long stepIndex, long correcto
         auto scope = timedScope(timers_, "pressure setup");
         const auto unknowns = pressureMap_.particles();
         if (corrector > 0 && std::ranges::equal(unknowns, factoredUnknowns_)) {
-            pressureSolver_->updateMatrix(A_);
+            pressureSolver_->updateMatrix(A_.view());
         } else {
-            pressureSolver_->setMatrix(A_);
-            factoredUnknowns_.assign(unknowns.begin(), unknowns.end());
+            pressureSolver_->setMatrix(A_.view());
+            assignWithSlack(factoredUnknowns_, unknowns.begin(), unknowns.end());
         }
     }
     {
         auto scope = timedScope(timers_, "pressure solve");
-        r = pressureSolver_->solve(b_, x_);
+        r = pressureSolver_->solve(asVector(b_), asVector(x_));
     }
     report_.pressureIterations.push_back(r.iterations);
     report_.pressureResiduals.push_back(r.residual);
@@ -652,7 +673,7 @@ void FvpSystem::solveVelocity(double dt, double t, long stepIndex) {
     {
         auto scope = timedScope(timers_, "assembly");
         if (!viscousCoefficientsCurrent_) {
-            c_.resize(w_.size());
+            resizeWithSlack(c_, w_.size());
             ops::viscousCoefficients(st, coeffs_, settings_.wallSlip, mu_, c_);
             viscousCoefficientsCurrent_ = true;
         }
@@ -667,19 +688,17 @@ void FvpSystem::solveVelocity(double dt, double t, long stepIndex) {
         for (std::size_t i = 0; i < n; ++i)
             diag_[i] = rho_[i] / dt;
         assembleSymmetric(neighbours(), velocityMap_, c_, diag_, M_, assemblyScratch_);
-        viscousSolver_->setMatrix(M_);
+        viscousSolver_->setMatrix(M_.view());
     }
     const int m = velocityMap_.size();
     const auto offsets = neighbours().offsets();
     const auto idx = neighbours().indices();
-    rhs_.resize(m);
-    sol_.resize(m);
+    resizeWithSlack(rhs_, at(m));
+    resizeWithSlack(sol_, at(m));
     for (int d = 0; d < dim; ++d) {
         {
             auto scope = timedScope(timers_, "assembly");
-            const bool fvpParallel = useThreads(m);
-            FVP_OMP_PARALLEL_FOR
-            for (int k = 0; k < m; ++k) {
+            parallelFor(m, useThreads(m), [&](int k) {
                 const std::size_t i = at(velocityMap_.particle(k));
                 double r =
                     rho_[i] / dt * uStart_[i][d] + rho_[i] * (accel_[i][d] + settings_.gravity[d]);
@@ -689,14 +708,14 @@ void FvpSystem::solveVelocity(double dt, double t, long stepIndex) {
                     if (velocityMap_.index(static_cast<Label>(j)) < 0 && c_[at(q)] != 0.0)
                         r += c_[at(q)] * f_->velocity[j][d];
                 }
-                rhs_[k] = r;
-                sol_[k] = uStar_[i][d];
-            }
+                rhs_[at(k)] = r;
+                sol_[at(k)] = uStar_[i][d];
+            });
         }
         LinearSolveReport r;
         {
             auto scope = timedScope(timers_, "viscous solve");
-            r = viscousSolver_->solve(rhs_, sol_);
+            r = viscousSolver_->solve(asVector(rhs_), asVector(sol_));
         }
         report_.viscousIterations += r.iterations;
         report_.viscousResidual = std::max(report_.viscousResidual, r.residual);
@@ -949,14 +968,12 @@ double FvpSystem::courantRate() const {
     const auto offsets = neighbours().offsets();
     const auto idx = neighbours().indices();
     const double R = coeffs_.radius;
-    double rate = 0.0;
     // A maximum is exact in any order: the same rate for any thread count.
-#pragma omp parallel for schedule(static) reduction(max                                            \
-                                                    : rate) if (useThreads(static_cast <long>(n)))
-    for (std::size_t i = 0; i < n; ++i) {
+    double rate = parallelMax(n, useThreads(static_cast<long>(n)), 0.0, [&](std::size_t i) {
+        double ri = 0.0;
         if (!moves(static_cast<Label>(i)) &&
             f_->type[i] != static_cast<std::int32_t>(ParticleType::Plate))
-            continue;
+            return ri;
         for (Label q = offsets[i]; q < offsets[i + 1]; ++q) {
             const std::size_t j = at(idx[at(q)]);
             const Vector rij = box_.minimumImage(f_->position[j] - f_->position[i]);
@@ -964,9 +981,10 @@ double FvpSystem::courantRate() const {
             if (r <= 1e-12 * constants_.spacing)
                 continue;
             const double v = std::abs((f_->velocity[j] - f_->velocity[i]).dot(rij)) / r;
-            rate = std::max(rate, v / std::max(r, R));
+            ri = std::max(ri, v / std::max(r, R));
         }
-    }
+        return ri;
+    });
     if (settings_.advectionLimit > 0.0) {
         double umax = 0.0;
         for (std::size_t i = 0; i < n; ++i)
@@ -1038,7 +1056,7 @@ void FvpSystem::advanceFluid(double t, double dt, long stepIndex) {
 
 void FvpSystem::fluidStep(double t, double dt, long stepIndex) {
     FVP_CHECK(dt > 0.0, InternalError("FvpSystem::advance with a non-positive step"));
-    report_ = FvpStepReport{};
+    report_.clear();
     report_.deltaT = dt;
     const std::size_t n = at(particles_.size());
     xStart_ = f_->position;

@@ -2,6 +2,7 @@
 
 #include "libcore/error/Error.hpp"
 #include "libcore/util/OpenMP.hpp"
+#include "libcore/util/WorkArrays.hpp"
 
 #include <fmt/format.h>
 
@@ -72,17 +73,16 @@ std::span<const Label> SpatialOrder::compute(std::span<const Vector> positions, 
 namespace {
 
 /// Row by row, each row sorted by column after its fill: correct for any k, parallel.
+template <class Matrix>
 void fillRowsAndSort(const NeighbourList& nl, const UnknownMap& map, std::span<const double> k,
-                     std::span<const double> diag, SparseMatrix& A) {
+                     std::span<const double> diag, Matrix& A, bool parallel) {
     const int m = map.size();
     const auto offsets = nl.offsets();
     const auto indices = nl.indices();
-    int* outer = A.outerIndexPtr();
+    const int* outer = A.outerIndexPtr();
     int* inner = A.innerIndexPtr();
     double* value = A.valuePtr();
-    const bool fvpParallel = useThreads(m);
-    FVP_OMP_PARALLEL_FOR
-    for (int r = 0; r < m; ++r) {
+    parallelFor(m, parallel, [&](int r) {
         const Label i = map.particle(r);
         const int first = outer[r];
         int pos = first;
@@ -113,7 +113,7 @@ void fillRowsAndSort(const NeighbourList& nl, const UnknownMap& map, std::span<c
             inner[b] = c;
             value[b] = v;
         }
-    }
+    });
 }
 
 /// The same matrix without sorting, for symmetric k (k_ij = k_ji bitwise, as the PPE and
@@ -121,15 +121,16 @@ void fillRowsAndSort(const NeighbourList& nl, const UnknownMap& map, std::span<c
 /// written into row c as (c, r), so every row receives its columns in ascending order and its
 /// diagonal on its own turn. Serial. Throws InternalError when the counts show that k is not
 /// symmetric (a row would overflow or stay short).
+template <class Matrix>
 void scatterSymmetric(const NeighbourList& nl, const UnknownMap& map, std::span<const double> k,
-                      std::span<const double> diag, SparseMatrix& A, std::vector<int>& cursor) {
+                      std::span<const double> diag, Matrix& A, std::vector<int>& cursor) {
     const int m = map.size();
     const auto offsets = nl.offsets();
     const auto indices = nl.indices();
     const int* outer = A.outerIndexPtr();
     int* inner = A.innerIndexPtr();
     double* value = A.valuePtr();
-    cursor.assign(outer, outer + m);
+    assignWithSlack(cursor, outer, outer + m);
     const auto asymmetric = [](int row) {
         return InternalError(fmt::format("assembleSymmetric: the pair coefficients of matrix row "
                                          "{} are not symmetric (k_ij != k_ji)",
@@ -163,52 +164,55 @@ void scatterSymmetric(const NeighbourList& nl, const UnknownMap& map, std::span<
             throw asymmetric(r);
 }
 
-} // namespace
-
-void assembleSymmetric(const NeighbourList& nl, const UnknownMap& map, std::span<const double> k,
-                       std::span<const double> diag, SparseMatrix& A) {
-    std::vector<int> scratch;
-    assembleSymmetric(nl, map, k, diag, A, scratch);
-}
-
-void assembleSymmetric(const NeighbourList& nl, const UnknownMap& map, std::span<const double> k,
-                       std::span<const double> diag, SparseMatrix& A, std::vector<int>& scratch,
-                       AssemblyMethod method) {
+/// assembleSymmetric into a SparseMatrix or a CompressedMatrix (the same calls on both).
+template <class Matrix>
+void assemble(const NeighbourList& nl, const UnknownMap& map, std::span<const double> k,
+              std::span<const double> diag, Matrix& A, std::vector<int>& scratch,
+              AssemblyMethod method) {
     FVP_ASSERT(k.size() == static_cast<std::size_t>(nl.totalPairs()));
     const int m = map.size();
     const auto offsets = nl.offsets();
     const auto indices = nl.indices();
-    std::vector<int>& counts = scratch;
-    counts.assign(static_cast<std::size_t>(m) + 1, 0);
+    // The entries per column are counted into the column starts themselves (no work array).
+    A.resize(m, m);
+    int* outer = A.outerIndexPtr();
     const bool fvpParallel = useThreads(m);
-    FVP_OMP_PARALLEL_FOR
-    for (int r = 0; r < m; ++r) {
+    parallelFor(m, fvpParallel, [&](int r) {
         const Label i = map.particle(r);
         int c = 1; // the diagonal
         for (Label q = offsets[at(i)]; q < offsets[at(i) + 1]; ++q)
             c += (map.index(indices[at(q)]) >= 0 && k[at(q)] != 0.0) ? 1 : 0;
-        counts[static_cast<std::size_t>(r) + 1] = c;
-    }
+        outer[r + 1] = c;
+    });
     for (int r = 0; r < m; ++r)
-        counts[static_cast<std::size_t>(r) + 1] += counts[static_cast<std::size_t>(r)];
-    const int nnz = counts[static_cast<std::size_t>(m)];
-
-    A.resize(m, m);
-    A.resizeNonZeros(nnz);
-    int* outer = A.outerIndexPtr();
-    for (int r = 0; r <= m; ++r)
-        outer[r] = counts[static_cast<std::size_t>(r)];
-    if (method == AssemblyMethod::Automatic) {
-        int threads = 1;
-#ifdef _OPENMP
-        threads = fvpParallel ? omp_get_max_threads() : 1;
-#endif
-        method = threads > 1 ? AssemblyMethod::Sort : AssemblyMethod::Scatter;
-    }
+        outer[r + 1] += outer[r];
+    A.resizeNonZeros(outer[m]);
+    if (method == AssemblyMethod::Automatic)
+        method = enterParallelRegion(fvpParallel) ? AssemblyMethod::Sort : AssemblyMethod::Scatter;
     if (method == AssemblyMethod::Scatter)
         scatterSymmetric(nl, map, k, diag, A, scratch);
     else
-        fillRowsAndSort(nl, map, k, diag, A);
+        fillRowsAndSort(nl, map, k, diag, A, fvpParallel);
+}
+
+} // namespace
+
+void assembleSymmetric(const NeighbourList& neighbours, const UnknownMap& map,
+                       std::span<const double> k, std::span<const double> diag, SparseMatrix& A) {
+    std::vector<int> scratch;
+    assemble(neighbours, map, k, diag, A, scratch, AssemblyMethod::Automatic);
+}
+
+void assembleSymmetric(const NeighbourList& neighbours, const UnknownMap& map,
+                       std::span<const double> k, std::span<const double> diag, SparseMatrix& A,
+                       std::vector<int>& scratch, AssemblyMethod method) {
+    assemble(neighbours, map, k, diag, A, scratch, method);
+}
+
+void assembleSymmetric(const NeighbourList& neighbours, const UnknownMap& map,
+                       std::span<const double> k, std::span<const double> diag,
+                       CompressedMatrix& A, std::vector<int>& scratch, AssemblyMethod method) {
+    assemble(neighbours, map, k, diag, A, scratch, method);
 }
 
 } // namespace fvp

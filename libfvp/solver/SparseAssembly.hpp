@@ -9,13 +9,13 @@
 // the matrix: their column is eliminated into the right-hand side by the caller, so A stays
 // symmetric (k_ij = k_ji) and, with k_ij > 0, an M-matrix [lit: PolyMPS, OpenMPS].
 //
-// The matrix is written straight into Eigen's compressed column storage (full storage, both
-// triangles): count pass, prefix sum, then a fill that leaves each row sorted by column (the
-// diagonal summed in the neighbour list's ascending j order), so the result is bitwise the same
-// for any thread count. On one thread the fill scatters the rows in ascending order into their
-// transposes, which arrive sorted (k is symmetric): sorting each row after filling it took most
-// of the assembly's time in band numbering. On several threads each row is filled and sorted on
-// its own (parallel); both give the same matrix bitwise.
+// The matrix is written straight into compressed column storage (full storage, both
+// triangles; a CompressedMatrix or Eigen's SparseMatrix): count pass, prefix sum, then a fill that
+// leaves each row sorted by column (the diagonal summed in the neighbour list's ascending j
+// order), so the result is bitwise the same for any thread count. On one thread the fill scatters
+// the rows in ascending order into their transposes, which arrive sorted (k is symmetric): sorting
+// each row after filling it took most of the assembly's time in band numbering. On several threads
+// each row is filled and sorted on its own (parallel); both give the same matrix bitwise.
 #pragma once
 
 #include "libcore/neighbour/CellList.hpp"
@@ -78,12 +78,17 @@ enum class AssemblyMethod {
 /// A = diag + sum k_ij (see above) for the unknowns of `map`; `k` is aligned with
 /// neighbours.indices() and symmetric (k_ij = k_ji bitwise; InternalError when the counts show
 /// it is not), `diag` has one entry per particle. Each column comes out in ascending row order
-/// for any numbering of the map.
+/// for any numbering of the map. Into a CompressedMatrix (the FVP step's), with the caller's
+/// scratch (m ints, capacity reused), nothing is allocated unless the matrix is larger than any
+/// before; a SparseMatrix reallocates its column starts whenever the number of unknowns changes.
 void assembleSymmetric(const NeighbourList& neighbours, const UnknownMap& map,
                        std::span<const double> k, std::span<const double> diag, SparseMatrix& A);
-/// The same with the caller's scratch space (m + 1 ints, capacity reused) and a method.
 void assembleSymmetric(const NeighbourList& neighbours, const UnknownMap& map,
                        std::span<const double> k, std::span<const double> diag, SparseMatrix& A,
                        std::vector<int>& scratch, AssemblyMethod method = AssemblyMethod::Automatic);
+void assembleSymmetric(const NeighbourList& neighbours, const UnknownMap& map,
+                       std::span<const double> k, std::span<const double> diag,
+                       CompressedMatrix& A, std::vector<int>& scratch,
+                       AssemblyMethod method = AssemblyMethod::Automatic);
 
 } // namespace fvp
