@@ -341,20 +341,10 @@ void Iccg::Ic0::forward(double* y, std::size_t first, std::size_t last) const {
     // half, and the separator's rows any row before them). Four partial sums per row, as in
     // linear::multiply: the latest y (the row's last columns) then waits for the previous row
     // only at the end of the row.
-    for (std::size_t i = first; i < last; ++i) {
-        double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-        auto e = static_cast<std::size_t>(rs[i]);
-        const auto end = static_cast<std::size_t>(rs[i + 1]) - 1;
-        for (; e + 4 <= end; e += 4) {
-            s0 += val[e] * y[col[e]];
-            s1 += val[e + 1] * y[col[e + 1]];
-            s2 += val[e + 2] * y[col[e + 2]];
-            s3 += val[e + 3] * y[col[e + 3]];
-        }
-        for (; e < end; ++e)
-            s0 += val[e] * y[col[e]];
-        y[i] = (y[i] - ((s0 + s1) + (s2 + s3))) * inv[i];
-    }
+    for (std::size_t i = first; i < last; ++i)
+        y[i] = (y[i] - linear::gatherDot(val, col, y, static_cast<std::size_t>(rs[i]),
+                                         static_cast<std::size_t>(rs[i + 1]) - 1)) *
+               inv[i];
 }
 
 void Iccg::Ic0::backward(double* y, std::size_t first, std::size_t last) const {
@@ -363,20 +353,10 @@ void Iccg::Ic0::backward(double* y, std::size_t first, std::size_t last) const {
     const StorageIndex* ucol = s_.upperCol_.data();
     const double* uval = s_.upperVal_.data();
     const double* inv = s_.invDiag_.data();
-    for (std::size_t i = last; i-- > first;) {
-        double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-        auto e = static_cast<std::size_t>(us[i]);
-        const auto end = static_cast<std::size_t>(us[i + 1]);
-        for (; e + 4 <= end; e += 4) {
-            s0 += uval[e] * y[ucol[e]];
-            s1 += uval[e + 1] * y[ucol[e + 1]];
-            s2 += uval[e + 2] * y[ucol[e + 2]];
-            s3 += uval[e + 3] * y[ucol[e + 3]];
-        }
-        for (; e < end; ++e)
-            s0 += uval[e] * y[ucol[e]];
-        y[i] = (y[i] - ((s0 + s1) + (s2 + s3))) * inv[i];
-    }
+    for (std::size_t i = last; i-- > first;)
+        y[i] = (y[i] - linear::gatherDot(uval, ucol, y, static_cast<std::size_t>(us[i]),
+                                         static_cast<std::size_t>(us[i + 1]))) *
+               inv[i];
 }
 
 LinearSolveReport Iccg::doSolve(const VectorView& b, MutableVectorView x) {

@@ -241,20 +241,8 @@ void multiply(const SparseMatrixView& A, const VectorView& x, MutableVectorView 
     double* out = y.data();
     const bool fvpParallel = useThreads(static_cast<long>(n));
     parallelFor(n, fvpParallel, [&](Eigen::Index i) {
-        // Four partial sums: one chain of dependent additions per row would make the product
-        // wait on the adder's latency (a row has a few dozen entries).
-        double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-        auto p = outer[i];
-        const auto end = outer[i + 1];
-        for (; p + 4 <= end; p += 4) {
-            s0 += v[p] * in[inner[p]];
-            s1 += v[p + 1] * in[inner[p + 1]];
-            s2 += v[p + 2] * in[inner[p + 2]];
-            s3 += v[p + 3] * in[inner[p + 3]];
-        }
-        for (; p < end; ++p)
-            s0 += v[p] * in[inner[p]];
-        out[i] = (s0 + s1) + (s2 + s3);
+        out[i] = gatherDot(v, inner, in, static_cast<std::size_t>(outer[i]),
+                           static_cast<std::size_t>(outer[i + 1]));
     });
 }
 

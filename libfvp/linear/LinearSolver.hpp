@@ -60,6 +60,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -216,6 +217,24 @@ void prepareSolve(const std::optional<SparseMatrixView>& A, const VectorView& b,
 /// a . b, summed serially in a fixed order (four interleaved partial sums, then combined in a
 /// fixed order): bitwise reproducible for any thread count.
 double dot(const VectorView& a, const VectorView& b);
+/// sum over e in [begin, end) of v[e] x[index[e]] (a sparse row times a vector), with four
+/// partial sums combined in a fixed order: one chain of dependent additions would make every
+/// entry wait on the adder's latency. The product, and IC(0)'s substitutions, use it.
+template <class Index>
+inline double gatherDot(const double* v, const Index* index, const double* x, std::size_t begin,
+                        std::size_t end) {
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    std::size_t e = begin;
+    for (; e + 4 <= end; e += 4) {
+        s0 += v[e] * x[index[e]];
+        s1 += v[e + 1] * x[index[e + 1]];
+        s2 += v[e + 2] * x[index[e + 2]];
+        s3 += v[e + 3] * x[index[e + 3]];
+    }
+    for (; e < end; ++e)
+        s0 += v[e] * x[index[e]];
+    return (s0 + s1) + (s2 + s3);
+}
 /// ||v||_2 with dot().
 double norm(const VectorView& v);
 /// y = A x for a symmetric A in full storage (the FVP systems), as a gather over A's columns:

@@ -72,32 +72,43 @@ std::span<const Label> SpatialOrder::compute(std::span<const Vector> positions, 
 
 namespace {
 
+/// Walk the pairs of matrix row r: emit(col, k_ij) for every unknown neighbour with k_ij != 0;
+/// returns the diagonal diag_i + sum k_ij (Dirichlet neighbours included), summed in the
+/// neighbour list's ascending j order.
+template <class Emit>
+double walkRow(const NeighbourList& nl, const UnknownMap& map, std::span<const double> k,
+               std::span<const double> diag, int r, const Emit& emit) {
+    const Label i = map.particle(r);
+    const auto offsets = nl.offsets();
+    const auto indices = nl.indices();
+    double diagonal = diag[at(i)];
+    for (Label q = offsets[at(i)]; q < offsets[at(i) + 1]; ++q) {
+        const double kij = k[at(q)];
+        if (kij == 0.0)
+            continue;
+        diagonal += kij;
+        const int col = map.index(indices[at(q)]);
+        if (col >= 0)
+            emit(col, kij);
+    }
+    return diagonal;
+}
+
 /// Row by row, each row sorted by column after its fill: correct for any k, parallel.
 template <class Matrix>
 void fillRowsAndSort(const NeighbourList& nl, const UnknownMap& map, std::span<const double> k,
                      std::span<const double> diag, Matrix& A, bool parallel) {
     const int m = map.size();
-    const auto offsets = nl.offsets();
-    const auto indices = nl.indices();
     const int* outer = A.outerIndexPtr();
     int* inner = A.innerIndexPtr();
     double* value = A.valuePtr();
     parallelFor(m, parallel, [&](int r) {
-        const Label i = map.particle(r);
         const int first = outer[r];
         int pos = first;
-        double diagonal = diag[at(i)];
-        for (Label q = offsets[at(i)]; q < offsets[at(i) + 1]; ++q) {
-            const double kij = k[at(q)];
-            if (kij == 0.0)
-                continue;
-            diagonal += kij;
-            const int col = map.index(indices[at(q)]);
-            if (col < 0)
-                continue;
+        const double diagonal = walkRow(nl, map, k, diag, r, [&](int col, double kij) {
             inner[pos] = col;
             value[pos++] = -kij;
-        }
+        });
         inner[pos] = r;
         value[pos++] = diagonal;
         // Insertion sort by row index: a row has a few dozen entries, already ascending in the
@@ -125,8 +136,6 @@ template <class Matrix>
 void scatterSymmetric(const NeighbourList& nl, const UnknownMap& map, std::span<const double> k,
                       std::span<const double> diag, Matrix& A, std::vector<int>& cursor) {
     const int m = map.size();
-    const auto offsets = nl.offsets();
-    const auto indices = nl.indices();
     const int* outer = A.outerIndexPtr();
     int* inner = A.innerIndexPtr();
     double* value = A.valuePtr();
@@ -137,22 +146,13 @@ void scatterSymmetric(const NeighbourList& nl, const UnknownMap& map, std::span<
                                          row));
     };
     for (int r = 0; r < m; ++r) {
-        const Label i = map.particle(r);
-        double diagonal = diag[at(i)];
-        for (Label q = offsets[at(i)]; q < offsets[at(i) + 1]; ++q) {
-            const double kij = k[at(q)];
-            if (kij == 0.0)
-                continue;
-            diagonal += kij;
-            const int col = map.index(indices[at(q)]);
-            if (col < 0)
-                continue;
+        const double diagonal = walkRow(nl, map, k, diag, r, [&](int col, double kij) {
             int& next = cursor[static_cast<std::size_t>(col)];
             if (next >= outer[col + 1])
                 throw asymmetric(col);
             inner[next] = r;
             value[next++] = -kij;
-        }
+        });
         int& own = cursor[static_cast<std::size_t>(r)];
         if (own >= outer[r + 1])
             throw asymmetric(r);
@@ -210,8 +210,8 @@ void assembleSymmetric(const NeighbourList& neighbours, const UnknownMap& map,
 }
 
 void assembleSymmetric(const NeighbourList& neighbours, const UnknownMap& map,
-                       std::span<const double> k, std::span<const double> diag,
-                       CompressedMatrix& A, std::vector<int>& scratch, AssemblyMethod method) {
+                       std::span<const double> k, std::span<const double> diag, CompressedMatrix& A,
+                       std::vector<int>& scratch, AssemblyMethod method) {
     assemble(neighbours, map, k, diag, A, scratch, method);
 }
 

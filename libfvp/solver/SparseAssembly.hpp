@@ -85,10 +85,11 @@ void assembleSymmetric(const NeighbourList& neighbours, const UnknownMap& map,
                        std::span<const double> k, std::span<const double> diag, SparseMatrix& A);
 void assembleSymmetric(const NeighbourList& neighbours, const UnknownMap& map,
                        std::span<const double> k, std::span<const double> diag, SparseMatrix& A,
-                       std::vector<int>& scratch, AssemblyMethod method = AssemblyMethod::Automatic);
+                       std::vector<int>& scratch,
+                       AssemblyMethod method = AssemblyMethod::Automatic);
 void assembleSymmetric(const NeighbourList& neighbours, const UnknownMap& map,
-                       std::span<const double> k, std::span<const double> diag,
-                       CompressedMatrix& A, std::vector<int>& scratch,
+                       std::span<const double> k, std::span<const double> diag, CompressedMatrix& A,
+                       std::vector<int>& scratch,
                        AssemblyMethod method = AssemblyMethod::Automatic);
 
 } // namespace fvp
