@@ -9,6 +9,7 @@
 // the real module and counts, per step, the allocations of its solve(), of its writeState() and
 // of everything from the end of one solve() to the start of the next (the loop). The solves are
 // printed; tests/allocation/test_stepAllocations.cpp pins them to zero.
+#include "AllocationCases.hpp"
 #include "AllocationCounter.hpp"
 #include "CaseRunner.hpp"
 
@@ -233,19 +234,7 @@ TEST(DriverAllocations, DemFlowLoopAllocatesOnlyItsLastGoodState) {
             "  left: {type: fixed, start: [0, 0], end: [0, 0.1]}\n"
             "  right: {type: fixed, start: [0.04, 0], end: [0.04, 0.1]}\n"
             "  plate: {type: removeAt, start: [0.03, 0], end: [0.03, 0.1], removeAt: {time: 0}}\n");
-    ParticleSet bodies;
-    dem::BodyFields f = dem::BodyFields::add(bodies);
-    std::vector<Vector> xs;
-    for (int row = 0; row < 4; ++row)
-        for (int k = 0; k < (row % 2 ? 2 : 3); ++k)
-            xs.emplace_back(0.005 + 0.01 * k + (row % 2 ? 0.005 : 0.0),
-                            0.005 + 0.00866 * row + 1e-5 * row);
-    bodies.resize(static_cast<Label>(xs.size()));
-    for (std::size_t i = 0; i < xs.size(); ++i) {
-        f.position[i] = xs[i];
-        f.diameter[i] = 0.01 - 1e-6 * static_cast<double>(i % 3);
-        f.bodyId[i] = static_cast<std::int64_t>(i);
-    }
+    ParticleSet bodies = test::staggeredDiscPile();
     StateWriter w;
     w.putParticles(dem::bodiesPrefix, bodies);
     std::filesystem::create_directories(c.dir() / "0");

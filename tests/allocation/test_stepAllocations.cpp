@@ -20,6 +20,7 @@
 //
 // OPENFVP_ALLOCATION_THREADS=n runs the cases on n OpenMP threads (ctest allocation.twoThreads:
 // 2 threads with OPENFVP_PARALLEL_THRESHOLD=1, so that every loop takes its parallel path).
+#include "AllocationCases.hpp"
 #include "AllocationCounter.hpp"
 #include "ThreadCount.hpp"
 
@@ -236,19 +237,7 @@ TEST(StepAllocations, CylinderCollapseDemStepAllocatesNothing) {
         "  right: {type: fixed, start: [0.04, 0], end: [0.04, 0.1]}\n"
         "  plate: {type: removeAt, start: [0.03, 0], end: [0.03, 0.1], removeAt: {time: 0}}\n",
         "constant/demProperties.yaml"));
-    ParticleSet bodies;
-    dem::BodyFields f = dem::BodyFields::add(bodies);
-    std::vector<Vector> xs;
-    for (int row = 0; row < 4; ++row)
-        for (int k = 0; k < (row % 2 ? 2 : 3); ++k)
-            xs.emplace_back(0.005 + 0.01 * k + (row % 2 ? 0.005 : 0.0),
-                            0.005 + 0.00866 * row + 1e-5 * row);
-    bodies.resize(static_cast<Label>(xs.size()));
-    for (std::size_t i = 0; i < xs.size(); ++i) {
-        f.position[i] = xs[i];
-        f.diameter[i] = 0.01 - 1e-6 * static_cast<double>(i % 3);
-        f.bodyId[i] = static_cast<std::int64_t>(i);
-    }
+    ParticleSet bodies = test::staggeredDiscPile();
     Timers timers;
     dem::DemSystem dem(props, std::move(bodies), &timers);
     dem.addArrivalMonitor("arrival", dem::ArrivalSpec{"right", 0.0, 0.0, 0.0});
