@@ -190,10 +190,28 @@ void pairWeights(const Kernel& kernel, const NeighbourList& neighbours, std::spa
             if (indices[k] > i)
                 w[k] = kernel.weight(r[k]);
     });
-    // Rows list their neighbours in ascending order, so the reverse pairs j -> i (j > i) are
-    // met in the order of their rows' entries when i ascends: one cursor per row finds them
-    // without a search. A row's entries below its cursor were copied; the rest of its lower
-    // entries (a pair whose reverse is missing, in a list that is not symmetric) are evaluated.
+    // Rows list their neighbours in ascending order. A lower entry without its reverse (a
+    // list that is not symmetric) is evaluated. Either way below, each lower entry gets the
+    // same value, so the weights do not depend on the thread count.
+    if (enterParallelRegion(useThreads(np))) {
+        // Threads: each lower entry i -> j (j < i) finds its reverse in row j by bisection, so
+        // that every row fills itself (2.5 % more instructions for the step than the cursor).
+        parallelFor(np, true, [&](Label i) {
+            for (std::size_t k = at(offsets[at(i)]); k < at(offsets[at(i) + 1]) && indices[k] <= i;
+                 ++k) {
+                const Label j = indices[k];
+                const auto rowJ = indices.begin() + offsets[at(j)];
+                const auto endJ = indices.begin() + offsets[at(j) + 1];
+                const auto reverse = j < i ? std::lower_bound(rowJ, endJ, i) : endJ;
+                w[k] = reverse != endJ && *reverse == i ? w[at(reverse - indices.begin())]
+                                                        : kernel.weight(r[k]);
+            }
+        });
+        return;
+    }
+    // One thread: the reverse pairs j -> i (j > i) are met in the order of their rows' entries
+    // when i ascends, so one cursor per row finds them without a search. A row's entries below
+    // its cursor were copied; the rest of its lower entries are evaluated.
     assignWithSlack(cursor, offsets.begin(), offsets.end() - 1);
     for (Label i = 0; i < np; ++i)
         for (std::size_t k = at(offsets[at(i)]); k < at(offsets[at(i) + 1]); ++k) {
@@ -204,10 +222,9 @@ void pairWeights(const Kernel& kernel, const NeighbourList& neighbours, std::spa
             if (c < offsets[at(j) + 1] && indices[at(c)] == i)
                 w[at(c++)] = w[k];
         }
-    parallelFor(np, useThreads(np), [&](Label i) {
+    for (Label i = 0; i < np; ++i)
         for (std::size_t k = at(cursor[at(i)]); k < at(offsets[at(i) + 1]) && indices[k] <= i; ++k)
             w[k] = kernel.weight(r[k]);
-    });
 }
 
 void inverseDistances(const NeighbourList& neighbours, const OperatorCoefficients& c,

@@ -416,17 +416,15 @@ void FvpSystem::detectSurface() {
         }
         surface_[i] = flagged ? 1 : 0;
     });
-    Label count = 0;
-    for (std::size_t i = 0; i < n; ++i)
-        count += surface_[i];
-    report_.surfaceParticles = count;
-    nearSurface_.assign(n, 0);
-    for (std::size_t i = 0; i < n; ++i) {
+    report_.surfaceParticles =
+        parallelSum<Label>(n, fvpParallel, [&](std::size_t i) { return Label(surface_[i]); });
+    nearSurface_.resize(n);
+    parallelFor(n, fvpParallel, [&](std::size_t i) {
         std::uint8_t near = surface_[i];
         for (Label q = offsets[i]; q < offsets[i + 1] && !near; ++q)
             near = surface_[at(idx[at(q)])];
         nearSurface_[i] = near;
-    }
+    });
 }
 
 void FvpSystem::setPressureTypes() {
@@ -898,32 +896,34 @@ void FvpSystem::collide() {
     const std::vector<Vector>& u0 = uStar_; // = velocities before the collision pass
     collisionX_.assign(f_->position.begin(), f_->position.end());
     const std::vector<Vector>& x0 = collisionX_;
-    Label count = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (f_->type[i] != static_cast<std::int32_t>(ParticleType::Fluid))
-            continue;
-        Vector du = Vector::Zero(), dx = Vector::Zero();
-        for (Label q = offsets[i]; q < offsets[i + 1]; ++q) {
-            const std::size_t j = at(idx[at(q)]);
-            if (f_->type[j] == static_cast<std::int32_t>(ParticleType::Inactive))
-                continue;
-            const Vector rij = box_.minimumImage(x0[j] - x0[i]);
-            const double r = rij.norm();
-            if (r >= dmin || r <= 1e-12 * constants_.spacing)
-                continue;
-            const Vector eij = rij / r;
-            const bool partnerMoves = moves(static_cast<Label>(j));
-            const double share = partnerMoves ? rho_[j] / (rho_[i] + rho_[j]) : 1.0;
-            const double approach = (u0[j] - u0[i]).dot(eij); // < 0: approaching
-            if (approach < 0.0)
-                du += (1.0 + e) * share * approach * eij;
-            dx -= 0.5 * share * (dmin - r) * eij;
-            ++count;
-        }
-        f_->velocity[i] += du;
-        f_->position[i] = box_.wrap(f_->position[i] + dx);
-    }
-    report_.collisions = count;
+    // Each particle writes only its own velocity and position: any thread, the same result.
+    report_.collisions =
+        parallelSum<Label>(n, useThreads(static_cast<long>(n)), [&](std::size_t i) {
+            if (f_->type[i] != static_cast<std::int32_t>(ParticleType::Fluid))
+                return Label(0);
+            Label count = 0;
+            Vector du = Vector::Zero(), dx = Vector::Zero();
+            for (Label q = offsets[i]; q < offsets[i + 1]; ++q) {
+                const std::size_t j = at(idx[at(q)]);
+                if (f_->type[j] == static_cast<std::int32_t>(ParticleType::Inactive))
+                    continue;
+                const Vector rij = box_.minimumImage(x0[j] - x0[i]);
+                const double r = rij.norm();
+                if (r >= dmin || r <= 1e-12 * constants_.spacing)
+                    continue;
+                const Vector eij = rij / r;
+                const bool partnerMoves = moves(static_cast<Label>(j));
+                const double share = partnerMoves ? rho_[j] / (rho_[i] + rho_[j]) : 1.0;
+                const double approach = (u0[j] - u0[i]).dot(eij); // < 0: approaching
+                if (approach < 0.0)
+                    du += (1.0 + e) * share * approach * eij;
+                dx -= 0.5 * share * (dmin - r) * eij;
+                ++count;
+            }
+            f_->velocity[i] += du;
+            f_->position[i] = box_.wrap(f_->position[i] + dx);
+            return count;
+        });
 }
 
 void FvpSystem::guardWalls() {
@@ -941,34 +941,36 @@ void FvpSystem::guardWalls() {
     const auto idx = neighbours().indices();
     const std::int32_t fluid = static_cast<std::int32_t>(ParticleType::Fluid);
     const double half = 0.5 * constants_.spacing;
-    Label count = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (f_->type[i] != fluid)
-            continue;
-        double deepest = 0.0;
-        std::size_t wall = n;
-        for (Label q = offsets[i]; q < offsets[i + 1]; ++q) {
-            const std::size_t j = at(idx[at(q)]);
-            if (f_->type[j] == static_cast<std::int32_t>(ParticleType::Inactive) ||
-                !enters(Sum::Pressure, f_->type[j]) || moves(static_cast<Label>(j)) ||
-                normal_[j].squaredNorm() == 0.0)
-                continue;
-            const double d = box_.minimumImage(f_->position[i] - f_->position[j]).dot(normal_[j]);
-            if (d < deepest && d > -constants_.spacing) {
-                deepest = d;
-                wall = j;
+    // A fluid particle writes only itself and reads only walls and plates, which do not move
+    // here: any thread, the same result.
+    report_.wallGuards =
+        parallelSum<Label>(n, useThreads(static_cast<long>(n)), [&](std::size_t i) {
+            if (f_->type[i] != fluid)
+                return Label(0);
+            double deepest = 0.0;
+            std::size_t wall = n;
+            for (Label q = offsets[i]; q < offsets[i + 1]; ++q) {
+                const std::size_t j = at(idx[at(q)]);
+                if (f_->type[j] == static_cast<std::int32_t>(ParticleType::Inactive) ||
+                    !enters(Sum::Pressure, f_->type[j]) || moves(static_cast<Label>(j)) ||
+                    normal_[j].squaredNorm() == 0.0)
+                    continue;
+                const double d =
+                    box_.minimumImage(f_->position[i] - f_->position[j]).dot(normal_[j]);
+                if (d < deepest && d > -constants_.spacing) {
+                    deepest = d;
+                    wall = j;
+                }
             }
-        }
-        if (wall == n)
-            continue;
-        const Vector& nf = normal_[wall];
-        f_->position[i] = box_.wrap(f_->position[i] + (half - deepest) * nf);
-        const double into = (f_->velocity[i] - f_->velocity[wall]).dot(nf);
-        if (into < 0.0)
-            f_->velocity[i] -= into * nf;
-        ++count;
-    }
-    report_.wallGuards = count;
+            if (wall == n)
+                return Label(0);
+            const Vector& nf = normal_[wall];
+            f_->position[i] = box_.wrap(f_->position[i] + (half - deepest) * nf);
+            const double into = (f_->velocity[i] - f_->velocity[wall]).dot(nf);
+            if (into < 0.0)
+                f_->velocity[i] -= into * nf;
+            return Label(1);
+        });
 }
 
 void FvpSystem::computeBoundaryForces() {

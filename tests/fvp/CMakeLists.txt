@@ -10,6 +10,6 @@ gtest_discover_tests(fvpUnitTests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 # of the plain test are serial).
 add_test(NAME fvp.threadsEveryLoopParallel
          COMMAND fvpUnitTests
-                 --gtest_filter=FvpSystem.OneAndTwoThreadsAreBitwiseIdentical:FvpSystem.StabilisersOneAndTwoThreadsAreBitwiseIdentical:FvpStabilisationThreads.*)
+                 --gtest_filter=FvpSystem.OneAndTwoThreadsAreBitwiseIdentical:FvpSystem.StabilisersOneAndTwoThreadsAreBitwiseIdentical:FvpStabilisationThreads.*:*PairWeightsAreTheKernelOfEveryPairBitwise*)
 set_tests_properties(fvp.threadsEveryLoopParallel PROPERTIES LABELS unit TIMEOUT 120
     ENVIRONMENT "OPENFVP_PARALLEL_THRESHOLD=1")

@@ -2,6 +2,7 @@
 // lattice and on jittered clouds, the symmetry of the pair coefficients, the particle-type
 // rules, the r < R guard, and bitwise determinism for any OpenMP thread count.
 #include "FvpTestSupport.hpp"
+#include "ThreadCount.hpp"
 
 #include "libcore/error/Error.hpp"
 #include "libfvp/operators/OperatorOptions.hpp"
@@ -305,19 +306,27 @@ TEST_P(FvpOperatorsOnJitteredCloud, PairWeightsAreTheKernelOfEveryPairBitwise) {
     for (Vector& x : periodic.x)
         x = periodic.box.wrap(x + Vector(u(rng), u(rng)));
     periodic.build(*kernel);
-    for (const Cloud* cl : {&cloud, &periodic}) {
-        const auto offsets = cl->neighbours.offsets();
-        const auto r = cl->neighbours.distances();
-        Label evaluated = 0;
-        for (std::size_t k = 0; k < r.size(); ++k) {
-            const double direct = kernel->weight(r[k]);
-            EXPECT_EQ(std::memcmp(&direct, &cl->weights[k], sizeof(double)), 0)
-                << "pair " << k << ": " << cl->weights[k] << " against " << direct;
-            evaluated += direct > 0.0 ? 1 : 0;
+    // On one and on two threads (the ctest fvp.threadsEveryLoopParallel threads every loop).
+    for (const int threads : {1, 2})
+        for (const Cloud* cl : {&cloud, &periodic}) {
+            std::vector<double> weights(cl->weights.size(), -1.0);
+            {
+                const test::ThreadCount scope(threads);
+                ops::pairWeights(*kernel, cl->neighbours, weights);
+            }
+            const auto offsets = cl->neighbours.offsets();
+            const auto r = cl->neighbours.distances();
+            Label evaluated = 0;
+            for (std::size_t k = 0; k < r.size(); ++k) {
+                const double direct = kernel->weight(r[k]);
+                EXPECT_EQ(std::memcmp(&direct, &weights[k], sizeof(double)), 0)
+                    << threads << " threads, pair " << k << ": " << weights[k] << " against "
+                    << direct;
+                evaluated += direct > 0.0 ? 1 : 0;
+            }
+            EXPECT_GT(evaluated, 10 * cl->size()); // the lists are not empty
+            EXPECT_EQ(static_cast<std::size_t>(offsets.back()), weights.size());
         }
-        EXPECT_GT(evaluated, 10 * cl->size()); // the lists are not empty
-        EXPECT_EQ(static_cast<std::size_t>(offsets.back()), cl->weights.size());
-    }
 }
 
 TEST_P(FvpOperatorsOnJitteredCloud, PairCoefficientsAreSymmetric) {
