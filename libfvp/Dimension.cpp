@@ -73,4 +73,26 @@ std::vector<Vector> perfectLattice(double dl, int halfWidth) {
     return nodes;
 }
 
+std::vector<Vector> triangularLattice(double dl, int halfWidth) {
+    FVP_CHECK(halfWidth >= 1, InternalError("triangular lattice needs halfWidth >= 1"));
+    FVP_CHECK(dim == 2, InternalError("the triangular lattice is two-dimensional"));
+    // The rows are only sqrt(3)/2 a apart: two more rows (and nodes) than the square lattice's
+    // half-width keep every node closer than halfWidth dl.
+    const int h = halfWidth + 2;
+    const double a = dl * std::pow(4.0 / 3.0, 0.25);
+    const double rowStep = a * std::sqrt(3.0) / 2.0;
+    std::vector<Vector> nodes;
+    nodes.reserve(static_cast<std::size_t>((2 * h + 1) * (2 * h + 1)));
+    for (int j = -h; j <= h; ++j)
+        for (int i = -h; i <= h; ++i) {
+            if (i == 0 && j == 0)
+                continue;
+            Vector x = Vector::Zero();
+            x[0] = (static_cast<double>(i) + 0.5 * static_cast<double>(std::abs(j) % 2)) * a;
+            x[1] = static_cast<double>(j) * rowStep;
+            nodes.push_back(x);
+        }
+    return nodes;
+}
+
 } // namespace fvp

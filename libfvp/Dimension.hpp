@@ -49,4 +49,10 @@ int latticeHalfWidth(double reOverDl);
 /// k with the last axis fastest (fixed, so that sums over it are reproducible).
 std::vector<Vector> perfectLattice(double dl, int halfWidth);
 
+/// The nodes of the triangular lattice with the same area per node as the square lattice of
+/// spacing dl (nearest neighbours a = dl (4/3)^(1/4), rows a sqrt(3)/2 apart along y, odd rows
+/// shifted by a/2 along x), rows |j| <= halfWidth + 2 and |i| <= halfWidth + 2 nodes along
+/// each row, without the centre node. 2D only. Order: row by row from the lowest, x ascending.
+std::vector<Vector> triangularLattice(double dl, int halfWidth);
+
 } // namespace fvp

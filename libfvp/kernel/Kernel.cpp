@@ -19,6 +19,12 @@ ParameterSchema Kernel::commonSchema(const std::string& title) {
         .min(1.0, false)
         .max(10.0)
         .doc("interaction radius r_e in units of the particle spacing dl");
+    s.word("lattice")
+        .options({"square", "triangular"})
+        .defaultValue("square")
+        .doc("the perfect lattice of n0, lambda and kappa_L (METHOD §2.2): the arrangement of "
+             "the initial particles; triangular: equilateral, the square's area dl^2 per "
+             "particle (2D; docs/validation/hydrostatic.md)");
     return s;
 }
 
@@ -26,8 +32,13 @@ Kernel::Kernel(const ModelChoice& choice, double dl)
     : name_(choice.type), cv_(fvp::controlVolume(dl)) {
     // A ModelChoice built by hand (programmatic set-up) may carry no coefficients: then the
     // declared defaults apply.
-    reOverDl_ = choice.coeffs ? choice.coeffs->real("reOverDl")
-                              : commonSchema(choice.type).read(Dictionary()).real("reOverDl");
+    const ParameterValues defaults = commonSchema(choice.type).read(Dictionary());
+    const ParameterValues& p = choice.coeffs ? *choice.coeffs : defaults;
+    reOverDl_ = p.real("reOverDl");
+    triangular_ = p.word("lattice") == "triangular";
+    if (triangular_ && dim != 2)
+        throw p.error("lattice", fmt::format("kernel '{}': the triangular lattice is 2D", name_),
+                      "use lattice: square");
     re_ = reOverDl_ * dl;
 }
 
@@ -39,7 +50,9 @@ const LatticeConstants& Kernel::lattice() const {
 }
 
 void Kernel::computeLatticeConstants() {
-    const std::vector<Vector> nodes = perfectLattice(cv_.spacing, latticeHalfWidth(reOverDl_));
+    const std::vector<Vector> nodes =
+        triangular_ ? fvp::triangularLattice(cv_.spacing, latticeHalfWidth(reOverDl_))
+                    : perfectLattice(cv_.spacing, latticeHalfWidth(reOverDl_));
     LatticeConstants c;
     double r2w = 0.0;
     double x2wOverR = 0.0;

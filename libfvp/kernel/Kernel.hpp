@@ -21,7 +21,16 @@
 //       lambda  = sum_j r_j^2 w(r_j) / n0                       (MPS Laplacian normalisation)
 //       lapX2   = S/(V n0) sum_j x_j^2 w(r_j) / rbar_j          (paper Laplacian of x^2, exact 2)
 //       kappaL  = 2 / lapX2                                     (lap_norm: lattice)
-//   They depend on r/dl only (up to rounding), so they are resolution independent.
+//   They depend on r/dl only (up to rounding), so they are resolution independent. The perfect
+//   lattice is the square one (METHOD §2.2), or with `lattice: triangular` the equilateral
+//   triangular lattice of the same area dl^2 per node (2D; n0 = 3.664963 for fvpAsin at 3.1 dl
+//   against 3.659293): choose the lattice of the initial particles, so that their n equals n0.
+//   On both, (d/n0) sum_j w e_j e_j^T = I and sum_j w e_j = 0 (the pmin and diff gradients of a
+//   linear field are exact); under the pmin repulsion the square lattice is unstable in shear,
+//   the triangular one is not (tutorials/fvp/hydrostaticTank/latticeStability.py).
+//
+// YAML (system/fvpSchemes.yaml)
+//     kernel: { type: fvpAsin, fvpAsin: { reOverDl: 3.1, lattice: square } }
 //
 // Adding a kernel: derive from Kernel, build its schema() on commonSchema(), implement
 // profile() and profileDerivative(), call computeLatticeConstants() at the end of the
@@ -113,6 +122,8 @@ public:
     const LatticeConstants& lattice() const;
     /// n0 of the perfect lattice (METHOD §2.2).
     double n0() const { return lattice().n0; }
+    /// Whether the lattice constants are those of the triangular lattice (`lattice`).
+    bool triangularLattice() const { return triangular_; }
 
 protected:
     /// The kernel on R <= rbar < r_e.
@@ -125,8 +136,9 @@ protected:
 
 private:
     std::string name_;
-    double reOverDl_ = 0.0; ///< 1
-    double re_ = 0.0;       ///< m
+    double reOverDl_ = 0.0;   ///< 1
+    bool triangular_ = false; ///< lattice: triangular (the lattice constants' lattice)
+    double re_ = 0.0;         ///< m
     ControlVolume cv_;
     LatticeConstants lattice_;
     bool latticeReady_ = false;

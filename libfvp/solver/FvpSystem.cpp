@@ -183,6 +183,14 @@ FvpSystem::FvpSystem(FvpSettings settings, FluidState fluid, double maxDeltaT, T
             throw settings_.schemes.dict("freeSurface")
                 .error("kernel", "the free-surface kernel reaches further than the scheme's kernel",
                        "use a reOverDl at most the scheme kernel's");
+        if (surfaceKernel_->triangularLattice() != kernel_->triangularLattice())
+            throw settings_.schemes.dict("freeSurface")
+                .error("kernel",
+                       fmt::format("the free-surface kernel's lattice ({}) is not the scheme "
+                                   "kernel's ({}): both measure n against the initial particles",
+                                   surfaceKernel_->triangularLattice() ? "triangular" : "square",
+                                   kernel_->triangularLattice() ? "triangular" : "square"),
+                       "give both kernels the same 'lattice'");
     }
     coeffs_ = operatorCoefficients(*kernel_, settings_.laplacianNormalisation);
     verlet_.setSkin(settings_.neighbourSkin * fluid.spacing);

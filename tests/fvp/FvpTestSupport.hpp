@@ -36,12 +36,13 @@ inline std::vector<std::string> kernelNames() {
 
 /// The kernel `name` with reOverDl, built as a case would: from a YAML model block.
 inline std::unique_ptr<Kernel> makeKernel(const std::string& name, double reOverDl,
-                                          double spacing = dl) {
+                                          double spacing = dl,
+                                          const std::string& lattice = "square") {
     registerFvpModels();
     ParameterSchema s("fvpSchemes");
     s.model("kernel", "fvpKernel").required().doc("kernel");
-    const std::string yaml =
-        fmt::format("kernel: {{type: {0}, {0}: {{reOverDl: {1}}}}}\n", name, reOverDl);
+    const std::string yaml = fmt::format(
+        "kernel: {{type: {0}, {0}: {{reOverDl: {1}, lattice: {2}}}}}\n", name, reOverDl, lattice);
     const ParameterValues p = s.read(Dictionary::fromString(yaml, "fvpSchemes.yaml"));
     return KernelFactory::instance().create(p.model("kernel"), spacing);
 }

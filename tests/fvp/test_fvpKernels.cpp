@@ -201,6 +201,49 @@ TEST_P(FvpKernelProperties, WeightedDirectionsCancelAtInteriorNodes) {
     }
 }
 
+TEST_P(FvpKernelProperties, TriangularLatticeConstantsMakeTheGradientOfALinearFieldExact) {
+    // lattice: triangular sums n0 over the equilateral lattice of area dl^2 per node; there,
+    // as on the square lattice, (d/n0) sum_j w e e^T = I and sum_j w e = 0, so the pmin and
+    // diff gradients of a linear field are exact on a triangular cloud.
+    const auto tri = makeKernel(std::get<0>(GetParam()), std::get<1>(GetParam()), dl, "triangular");
+    EXPECT_TRUE(tri->triangularLattice());
+    EXPECT_FALSE(kernel->triangularLattice());
+    const std::vector<Vector> nodes = triangularLattice(dl, latticeHalfWidth(tri->reOverDl()));
+    double n0 = 0.0;
+    Vector first = Vector::Zero();
+    Eigen::Matrix2d second = Eigen::Matrix2d::Zero();
+    Label inside = 0;
+    for (const Vector& x : nodes) {
+        const double r = x.norm();
+        EXPECT_GT(r, 1.07 * dl); // nearest neighbours a = (4/3)^(1/4) dl = 1.0746 dl
+        if (r >= tri->cutoff())
+            continue;
+        const double w = tri->weight(r);
+        n0 += w;
+        first += w * x / r;
+        second += w * (x / r) * (x / r).transpose();
+        ++inside;
+    }
+    EXPECT_EQ(inside, tri->lattice().neighbours);
+    EXPECT_NEAR(n0, tri->n0(), 1e-13 * n0);
+    EXPECT_LT(first.norm(), 1e-13 * n0);
+    EXPECT_LT((2.0 / n0 * second - Eigen::Matrix2d::Identity()).norm(), 1e-13);
+    // The lattice changes the constants (a little: the same area per node).
+    EXPECT_NE(tri->n0(), kernel->n0());
+    EXPECT_NEAR(tri->n0() / kernel->n0(), 1.0, 0.05);
+    // The outermost rows and columns of the node set lie beyond r_e: nothing was cut off.
+    double farthest = 0.0;
+    for (const Vector& x : nodes)
+        farthest = std::max(farthest, std::min(std::abs(x.x()), std::abs(x.y())));
+    EXPECT_GT(farthest, tri->cutoff());
+}
+
+TEST(FvpKernelFamily, TriangularN0OfTheAsinKernel) {
+    // n0 on the triangular lattice (area dl^2 per node) against 3.659293 on the square one.
+    EXPECT_NEAR(makeKernel("fvpAsin", 3.1, dl, "triangular")->n0(), 3.664963, 5e-7);
+    EXPECT_THROW(makeKernel("fvpAsin", 3.1, dl, "hexagonal"), InputError);
+}
+
 TEST_P(FvpKernelProperties, HsRateOfUniformCompressionIsTheScalingDerivativeOfN0) {
     // x(t) = x (1 - eps t): Dn/Dt = d/dt sum_j w(r_j (1 - eps t)) at t = 0.
     const int h = 8;

@@ -688,6 +688,27 @@ TEST(FvpSystem, RestartContinuesBitwiseIdentically) {
     expectBitwiseEqual(straight, Snapshot::of(first, t1), "written vs straight run");
 }
 
+TEST(FvpSystem, SurfaceKernelOnAnotherLatticeIsAnInputError) {
+    // Both kernels measure n against the same initial particles: their lattices must agree.
+    const std::string schemes =
+        "kernel: { type: fvpAsin, fvpAsin: { lattice: triangular } }\n"
+        "freeSurface: { kernel: { type: fvpAsin, fvpAsin: { reOverDl: 2.1 } } }\n";
+    try {
+        FvpSystem s(settingsFrom(plateMotion, schemes), tinyFluid(), maxDeltaT);
+        ADD_FAILURE() << "no error for kernels on different lattices";
+    } catch (const InputError& e) {
+        const std::string m = e.paragraph();
+        EXPECT_NE(m.find("lattice (square) is not the scheme kernel's (triangular)"),
+                  std::string::npos)
+            << m;
+        EXPECT_NE(m.find("same 'lattice'"), std::string::npos) << m;
+    }
+    const std::string same = "kernel: { type: fvpAsin, fvpAsin: { lattice: triangular } }\n"
+                             "freeSurface: { kernel: { type: fvpAsin, fvpAsin: { reOverDl: 2.1, "
+                             "lattice: triangular } } }\n";
+    EXPECT_NO_THROW(FvpSystem(settingsFrom(plateMotion, same), tinyFluid(), maxDeltaT));
+}
+
 TEST(FvpSystem, FluidOutsideTheDomainIsANumericalErrorNamingTheParticle) {
     registerCoreModels();
     registerFvpModels();

@@ -24,11 +24,17 @@ from fvpDatLib import read_dat  # noqa: E402
 
 
 def load(case, obj, name):
+    """The series of a function object over every start-time directory (a restarted run writes
+    one per start): each directory's rows replace those of the earlier ones from its start on."""
     d = os.path.join(case, "postProcessing", obj)
-    start = sorted(os.listdir(d), key=float)[0]
-    f = [x for x in os.listdir(os.path.join(d, start)) if x.endswith(".dat")][0]
-    names, _, data = read_dat(os.path.join(d, start, f))
-    return data[:, 0], data[:, names.index(name)]
+    t, v = np.empty(0), np.empty(0)
+    for start in sorted(os.listdir(d), key=float):
+        f = [x for x in os.listdir(os.path.join(d, start)) if x.endswith(".dat")][0]
+        names, _, data = read_dat(os.path.join(d, start, f))
+        keep = t < float(start)
+        t = np.concatenate([t[keep], data[:, 0]])
+        v = np.concatenate([v[keep], data[:, names.index(name)]])
+    return t, v
 
 
 def main():

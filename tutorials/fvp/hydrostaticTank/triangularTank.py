@@ -1,0 +1,84 @@
+#!/usr/bin/python3
+"""Rebuild the hydrostatic tank of a state file on the triangular lattice.
+
+  triangularTank.py <state.fvp in> <state.fvp out>
+
+The experiment of docs/validation/hydrostatic.md ("The triangular lattice"): water 0.06 m wide
+and 0.12 m deep in the tank of this tutorial (walls to 0.15 m, one wall and two dummy layers), on
+the equilateral triangular lattice with the square lattice's area dl^2 per particle (nearest
+neighbours a = dl (4/3)^(1/4), rows a sqrt(3)/2 apart, odd rows shifted by a/2). Fluid: the
+lattice nodes inside the water; wall and dummies: the nodes of the first and the next two layers
+outside it (the side walls zig-zag, the floor is straight), with the tank's groups and face
+normals (diagonal at the floor's corners, as particleGen writes them). Every other per-particle
+field is reset (velocity and pressure 0, no body). Run particleGen first (for the spacing and
+the file's layout), then this script, and give the kernel `lattice: triangular`
+(system/fvpSchemes.yaml), so that n0 is that of this lattice. numpy only (/usr/bin/python3).
+"""
+import os
+import struct
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from relaxInitialState import entry, read, write  # noqa: E402
+
+if len(sys.argv) != 3:
+    sys.exit(__doc__)
+src, dst = sys.argv[1], sys.argv[2]
+e = read(src)
+dl = struct.unpack('<d', entry(e, 'particles.spacing')[3])[0]
+W, H, TOP = 0.06, 0.12, 0.15
+a = dl * (4.0 / 3.0) ** 0.25
+h = a * np.sqrt(3.0) / 2.0
+pos, typ, grp, nrm = [], [], [], []
+for k in range(-3, int(TOP / h) + 1):
+    y = (k + 0.5) * h
+    if y >= TOP:
+        break
+    off = 0.5 * a * (k % 2) + 0.25 * a   # odd rows shifted by a/2; a/4 centres the pattern
+    for m in range(-6, int(W / a) + 8):
+        x = m * a + off
+        if x <= -3 * a or x >= W + 3 * a:
+            continue
+        inside_x = 0.0 < x < W
+        if y > 0 and inside_x:
+            if y < H:
+                pos.append((x, y)); typ.append(0); grp.append(-1); nrm.append((0, 0))
+            continue
+        if y < 0:   # floor rows (and the corners)
+            t = 2 if k == -1 and (-a < x < W + a) else 3
+            if x <= 0:
+                n = (0.7071067811865476, 0.7071067811865476) if x <= -0.5 * a else (0, 1)
+            elif x >= W:
+                n = (-0.7071067811865476, 0.7071067811865476) if x >= W + 0.5 * a else (0, 1)
+            else:
+                n = (0, 1)
+            pos.append((x, y)); typ.append(t); grp.append(0); nrm.append(n)
+        elif x <= 0:
+            t = 2 if x > -a else 3
+            pos.append((x, y)); typ.append(t); grp.append(1); nrm.append((1, 0))
+        else:
+            t = 2 if x < W + a else 3
+            pos.append((x, y)); typ.append(t); grp.append(2); nrm.append((-1, 0))
+pos = np.array(pos); typ = np.array(typ, '<i4'); grp = np.array(grp, '<i4'); nrm = np.array(nrm, float)
+n = len(typ)
+print('particles', n, 'fluid', (typ == 0).sum(), 'wall', (typ == 2).sum(), 'dummy', (typ == 3).sum(),
+      'fluid volume / (W H)', (typ == 0).sum() * dl * dl / (W * H))
+out = []
+for key, kind, count, payload in e:
+    if key == 'particles@count':
+        payload = struct.pack('<Q', n)
+    elif key in ('particles/position', 'particles/velocity', 'particles/faceNormal'):
+        arr = pos if key.endswith('position') else (nrm if key.endswith('Normal') else np.zeros((n, 2)))
+        payload = arr.astype('<f8').tobytes(); count = 2 * n
+    elif key == 'particles/pressure':
+        payload = np.zeros(n).tobytes(); count = n
+    elif key == 'particles/type':
+        payload = typ.tobytes(); count = n
+    elif key == 'particles/group':
+        payload = grp.tobytes(); count = n
+    elif key == 'particles/bodyId':
+        payload = (-np.ones(n, '<i8')).tobytes(); count = n
+    out.append([key, kind, count, payload])
+write(dst, out)
