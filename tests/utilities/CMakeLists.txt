@@ -13,6 +13,12 @@ set_tests_properties(utilities.runFunctions PROPERTIES LABELS utilities TIMEOUT 
     ENVIRONMENT "PATH=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}:$ENV{PATH}"
     REQUIRED_FILES "$<TARGET_FILE:fvpDictionary>")
 
+# A tutorial copied out of the source tree runs with OPENFVP_ETC (and says so without it).
+add_test(NAME utilities.copiedTutorial
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testCopiedTutorial.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(utilities.copiedTutorial PROPERTIES LABELS utilities TIMEOUT 300
+    REQUIRED_FILES "$<TARGET_FILE:fvpFlow>")
+
 # bin/fvpPlot on the series of a short demFlow run, and its --live mode on a file that appears
 # and is written while it runs (skipped without Debian's matplotlib).
 add_test(NAME utilities.fvpPlot

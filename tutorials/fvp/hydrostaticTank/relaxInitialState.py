@@ -15,13 +15,26 @@ Reads and writes the native state format (libcore/io/StateFile.hpp) with the che
 tests/tutorials/stateEntries.py. numpy only (Debian's python3-numpy, /usr/bin/python3).
 """
 import os
+import shutil
 import struct
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
-                                "tests", "tutorials"))
+# The state-file helpers of the repository: next to this tutorial in the source tree, or, for a
+# copy of the tutorial elsewhere, in $OPENFVP_ROOT (exported by etc/RunFunctions) or beside the
+# OpenFVP binaries on PATH (<root>/build/bin).
+_here = os.path.dirname(os.path.abspath(__file__))
+_solver = shutil.which("fvpFlow")
+for _root in [os.path.join(_here, "..", "..", ".."), os.environ.get("OPENFVP_ROOT", _here)] + (
+        [os.path.join(os.path.dirname(os.path.realpath(_solver)), "..", "..")] if _solver else []):
+    if os.path.isfile(os.path.join(_root, "tests", "tutorials", "stateEntries.py")):
+        sys.path.insert(0, os.path.join(_root, "tests", "tutorials"))
+        break
+else:
+    sys.exit("relaxInitialState.py: tests/tutorials/stateEntries.py of the OpenFVP source tree "
+             "not found; run from the source tree, or put its build/bin on PATH "
+             "(. <OpenFVP>/etc/RunFunctions)")
 from stateEntries import MAGIC, crc64_xz  # noqa: E402
 
 SIZES = {1: lambda c: 8, 2: lambda c: 8, 3: lambda c: c, 4: lambda c: 8 * c,
