@@ -14,6 +14,7 @@ field is reset (velocity and pressure 0, no body). Run particleGen first (for th
 the file's layout), then this script, and give the kernel `lattice: triangular`
 (system/fvpSchemes.yaml), so that n0 is that of this lattice. numpy only (/usr/bin/python3).
 """
+import argparse
 import os
 import struct
 import sys
@@ -23,9 +24,11 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from relaxInitialState import entry, read, write  # noqa: E402
 
-if len(sys.argv) != 3:
-    sys.exit(__doc__)
-src, dst = sys.argv[1], sys.argv[2]
+ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+ap.add_argument("source", help="state file written by particleGen (0/state.fvp)")
+ap.add_argument("target", help="state file to write (may be the source)")
+args = ap.parse_args()
+src, dst = args.source, args.target
 e = read(src)
 dl = struct.unpack('<d', entry(e, 'particles.spacing')[3])[0]
 W, H, TOP = 0.06, 0.12, 0.15
