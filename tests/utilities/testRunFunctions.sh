@@ -120,7 +120,8 @@ done
 echo "tutorials"
 for t in "$root"/tutorials/*/*/; do
     n=${t#"$root"/tutorials/}
-    check "${n%/}/Allclean sources CleanFunctions" grep -q '^\. .*etc/CleanFunctions"\{0,1\}$' "$t/Allclean"
+    check "${n%/}/Allclean sources CleanFunctions" \
+        grep -q '^\. .*etc}\{0,1\}/CleanFunctions"\{0,1\}\( || .*\)\{0,1\}$' "$t/Allclean"
     check "${n%/}/Allrun runs \$(getApplication)" \
         eval "! grep -Eq 'runApplication +\"?(fvpFlow|demFlow|fvpDemFlow|fvpRun)' '$t/Allrun'"
 done
