@@ -10,7 +10,7 @@ work=$(mktemp -d /tmp/openfvp-cylinder-XXXXXX)
 trap 'rm -rf "$work"' EXIT
 cp -r "$root/tutorials/fvpDem/floatingCylinder/." "$work/"
 cd "$work"
+export OPENFVP_ETC="$root/etc" # the copy is outside the source tree
 ./Allclean
 sed -i "/^  vtk:/,\$d" template/system/controlDict.yaml   # no VTU output (last function object)
-sed -i "s|\. \.\./\.\./\.\./etc/RunFunctions|. $root/etc/RunFunctions|" Allrun
 DENSITIES=2700 END_TIME=0.5 STRICT=1 ./Allrun

@@ -10,9 +10,9 @@ work=$(mktemp -d /tmp/openfvp-poiseuille-XXXXXX)
 trap 'rm -rf "$work"' EXIT
 cp -r "$root/tutorials/fvp/poiseuille/." "$work/"
 cd "$work"
+export OPENFVP_ETC="$root/etc" # the copy is outside the source tree
 rm -rf poiseuille-* cell-*
 sed -i "/^  vtk:/,\$d" template/system/controlDict.yaml   # no VTU output (last function object)
-sed -i "s|\. \.\./\.\./\.\./etc/RunFunctions|. $root/etc/RunFunctions|" Allrun
 sed -i "s|os.path.join(here, \"..\", \"..\", \"..\", \"bin\")|\"$root/bin\"|" checkPoiseuille.py
 export OPENFVP_VALIDATION="${OPENFVP_VALIDATION:-$root/../shared/validation}"
 RESOLUTIONS=40 STRICT=1 ./Allrun
