@@ -12,6 +12,5 @@ cd "$work"
 export OPENFVP_ETC="$root/etc" # the copy is outside the source tree
 rm -rf mm2-* mm1-* ko-*
 sed -i "/^  vtk:/,\$d" template/system/controlDict.yaml   # no VTU output (last function object)
-sed -i "s|os.path.join(here, \"..\", \"..\", \"..\", \"bin\")|\"$root/bin\"|" plotDamBreak.py
 export OPENFVP_VALIDATION="${OPENFVP_VALIDATION:-$root/../shared/validation}"
 CASES=mm2 RESOLUTIONS=20 DAMBREAK_STRICT=1 ./Allrun

@@ -13,6 +13,5 @@ cd "$work"
 export OPENFVP_ETC="$root/etc" # the copy is outside the source tree
 rm -rf poiseuille-* cell-*
 sed -i "/^  vtk:/,\$d" template/system/controlDict.yaml   # no VTU output (last function object)
-sed -i "s|os.path.join(here, \"..\", \"..\", \"..\", \"bin\")|\"$root/bin\"|" checkPoiseuille.py
 export OPENFVP_VALIDATION="${OPENFVP_VALIDATION:-$root/../shared/validation}"
 RESOLUTIONS=40 STRICT=1 ./Allrun
