@@ -75,8 +75,22 @@ ParameterSchema FvpSettings::propertiesSchema() {
     domain->vector("min").unit("m").doc("lower corner");
     domain->vector("max").unit("m").doc("upper corner");
     s.dict("domain", domain)
-        .doc("fluid leaving it stops the run, boundary particles leaving it are removed "
-             "(default: particleGen's domain stored in the state)");
+        .doc("particles leaving it are handled by leavingDomain (default: particleGen's domain "
+             "stored in the state)");
+    auto leaving = sub("leavingDomain");
+    leaving->word("fluid")
+        .options({"remove", "stop"})
+        .defaultValue("remove")
+        .doc("a fluid particle that leaves the domain becomes inactive (METHOD §0), counted in "
+             "the log, or stops the run; boundary particles leaving it are always removed, "
+             "solid particles always stop the run");
+    leaving->real("maxFraction")
+        .unit("-")
+        .defaultValue(0.01)
+        .range(0.0, 1.0)
+        .doc("the run stops once more than this fraction of the fluid particles has been "
+             "removed (mass lost is no longer a detail)");
+    s.dict("leavingDomain", leaving).doc("what happens to particles that leave the domain");
     s.wordList("periodic")
         .options({"true", "false"})
         .length(dim)
@@ -303,6 +317,8 @@ FvpSettings FvpSettings::fromValues(ParameterValues properties, ParameterValues 
                 "max", "the domain's max is not above its min",
                 "give the lower left corner as min and the upper right one as max");
     }
+    s.removeLeavingFluid = properties.dict("leavingDomain").word("fluid") == "remove";
+    s.maxRemovedFraction = properties.dict("leavingDomain").real("maxFraction");
     if (properties.isSet("periodic")) {
         const auto& flags = properties.words("periodic");
         bool any = false;

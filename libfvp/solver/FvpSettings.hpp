@@ -23,6 +23,7 @@
 //       plate: { type: translate, translate: { startTime: 0, velocity: [0, 2] } }
 //     domain:  { min: [-0.01, -0.01], max: [0.27, 0.26] }   # optional (default: the state's)
 //     periodic: [true, false]                           # optional, per axis; needs `domain`
+//     leavingDomain: { fluid: remove, maxFraction: 0.01 }   # remove | stop; METHOD §0 INACTIVE
 //
 // system/fvpSchemes.yaml (every entry optional)
 //     kernel: { type: fvpAsin, fvpAsin: { reOverDl: 3.1 } }
@@ -100,6 +101,8 @@ struct FvpSettings {
     Vector domainMin = Vector::Zero(), domainMax = Vector::Zero();
     /// Periodic axes: the domain's min..max is the period (minimum image, FvpSystem).
     std::array<bool, dim> periodic{};
+    bool removeLeavingFluid = true;   ///< leavingDomain.fluid: remove (else stop)
+    double maxRemovedFraction = 0.01; ///< leavingDomain.maxFraction of the fluid particles
 
     // system/fvpSchemes.yaml
     ModelChoice kernel;

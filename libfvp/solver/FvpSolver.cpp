@@ -44,15 +44,20 @@ std::string formatStepReport(const FvpStepReport& r) {
     const double res = r.pressureResiduals.empty() ? 0.0
                                                    : *std::max_element(r.pressureResiduals.begin(),
                                                                        r.pressureResiduals.end());
-    return fmt::format("Co {:.3f} (next: {}), PPE {} unknowns, iters {} res {:.1e}, visc iters "
-                       "{}, surface {}, |u|max {:.3g} m/s at ({:.4g}, {:.4g}){}{}{}{}",
-                       r.courant, r.limitedBy, r.unknowns, ppe, res, r.viscousIterations,
-                       r.surfaceParticles, r.maxSpeed, r.maxSpeedAt.x(), r.maxSpeedAt.y(),
-                       r.collisions ? fmt::format(", collisions {}", r.collisions) : "",
-                       r.wallGuards ? fmt::format(", wall guard {}", r.wallGuards) : "",
-                       r.shifted ? fmt::format(", shifted {} (max {:.2e} m)", r.shifted, r.maxShift)
-                                 : "",
-                       r.stabilized ? fmt::format(", stabilized {}", r.stabilized) : "");
+    return fmt::format(
+        "Co {:.3f} (next: {}), PPE {} unknowns, iters {} res {:.1e}, visc iters "
+        "{}, surface {}, |u|max {:.3g} m/s at ({:.4g}, {:.4g}){}{}{}{}{}",
+        r.courant, r.limitedBy, r.unknowns, ppe, res, r.viscousIterations, r.surfaceParticles,
+        r.maxSpeed, r.maxSpeedAt.x(), r.maxSpeedAt.y(),
+        r.collisions ? fmt::format(", collisions {}", r.collisions) : "",
+        r.wallGuards ? fmt::format(", wall guard {}", r.wallGuards) : "",
+        r.shifted ? fmt::format(", shifted {} (max {:.2e} m)", r.shifted, r.maxShift) : "",
+        r.stabilized ? fmt::format(", stabilized {}", r.stabilized) : "",
+        r.removedTotal ? fmt::format(", left the domain {} (total {}{})", r.removed, r.removedTotal,
+                                     r.removed ? fmt::format(", last at ({:.4g}, {:.4g})",
+                                                             r.removedAt.x(), r.removedAt.y())
+                                               : "")
+                       : "");
 }
 
 void printFluidDictionaries(std::ostream& os, const FvpSettings& settings, const char* solver) {

@@ -292,6 +292,8 @@ void FvpSystem::setUpGroups() {
 }
 
 void FvpSystem::readState(const StateReader& state, double initialDeltaT) {
+    removedFluid_ =
+        state.has("fvp.removedFluid") ? static_cast<Label>(state.getInt("fvp.removedFluid")) : 0;
     if (state.has("fvp.timeStep.deltaT")) {
         controller_.restore(state.getReal("fvp.timeStep.deltaT"),
                             static_cast<long>(state.getInt("fvp.timeStep.quietSteps")),
@@ -316,6 +318,7 @@ void FvpSystem::writeState(StateWriter& state) const {
     state.put("fvp.timeStep.deltaT", controller_.deltaT());
     state.put("fvp.timeStep.quietSteps", static_cast<std::int64_t>(controller_.quietSteps()));
     state.put("fvp.timeStep.limitedBy", controller_.limitedBy());
+    state.put("fvp.removedFluid", static_cast<std::int64_t>(removedFluid_));
 }
 
 double FvpSystem::maxDeltaT(double t) const {
@@ -350,8 +353,7 @@ void FvpSystem::moveBoundaries(double t, double dt) {
         const Vector step = m->displacement(t + dt) - m->displacement(t);
         f_->position[i] = box_.wrap(f_->position[i] + step);
         f_->velocity[i] = step / dt;
-        if (hasDomain_ && !((f_->position[i].array() >= domainMin_.array()).all() &&
-                            (f_->position[i].array() <= domainMax_.array()).all())) {
+        if (!insideDomain(f_->position[i])) {
             f_->type[i] = static_cast<std::int32_t>(ParticleType::Inactive);
             f_->velocity[i] = Vector::Zero();
         }
@@ -1073,15 +1075,61 @@ void FvpSystem::checkFinite(double t, long stepIndex) const {
                 fmt::format("particle {} has a non-finite position, velocity or pressure", i),
                 fmt::format("{} particle {}", toString(static_cast<ParticleType>(f_->type[i])), i),
                 stepIndex, t, "reduce deltaT or the CFL number (timeStep.courant)");
-        if (hasDomain_ &&
-            !((x.array() >= domainMin_.array()).all() && (x.array() <= domainMax_.array()).all()))
+        if (!insideDomain(x))
             throw NumericalError(
                 fmt::format("particle {} left the domain at ({:.6g}, {:.6g}) m", i, x.x(), x.y()),
                 fmt::format("{} particle {}", toString(static_cast<ParticleType>(f_->type[i])), i),
                 stepIndex, t,
-                "enlarge the domain (constant/fvpProperties.yaml domain, or particleGen's), or "
-                "close the tank");
+                f_->type[i] == static_cast<std::int32_t>(ParticleType::Fluid)
+                    ? "enlarge the domain (constant/fvpProperties.yaml domain, or particleGen's), "
+                      "close the tank, or let such fluid go: leavingDomain: { fluid: remove } in "
+                      "constant/fvpProperties.yaml"
+                    : "enlarge the domain (constant/fvpProperties.yaml domain, or particleGen's), "
+                      "or keep the bodies in the tank");
     }
+}
+
+bool FvpSystem::insideDomain(const Vector& x) const {
+    return !hasDomain_ ||
+           ((x.array() >= domainMin_.array()).all() && (x.array() <= domainMax_.array()).all());
+}
+
+void FvpSystem::removeLeavingFluid(double t, long stepIndex) {
+    report_.removedTotal = removedFluid_;
+    if (!hasDomain_ || !settings_.removeLeavingFluid)
+        return;
+    const auto fluid = static_cast<std::int32_t>(ParticleType::Fluid);
+    const std::size_t n = at(particles_.size());
+    Label removed = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vector& x = f_->position[i];
+        // A non-finite particle is checkFinite's error, not an outflow.
+        if (f_->type[i] != fluid || !x.allFinite() || insideDomain(x))
+            continue;
+        f_->type[i] = static_cast<std::int32_t>(ParticleType::Inactive);
+        f_->velocity[i] = Vector::Zero();
+        f_->pressure[i] = 0.0;
+        f_->pressureGuess[i] = 0.0;
+        report_.removedAt = x;
+        ++removed;
+    }
+    if (removed == 0)
+        return;
+    removedFluid_ += removed;
+    report_.removed = removed;
+    report_.removedTotal = removedFluid_;
+    const auto remaining = static_cast<Label>(std::count(f_->type.begin(), f_->type.end(), fluid));
+    const double fraction =
+        static_cast<double>(removedFluid_) / static_cast<double>(remaining + removedFluid_);
+    if (fraction > settings_.maxRemovedFraction)
+        throw NumericalError(
+            fmt::format("{} fluid particles ({:.3g} % of the fluid) have left the domain, more "
+                        "than leavingDomain.maxFraction = {:g} %; the last at ({:.6g}, {:.6g}) m",
+                        removedFluid_, 100.0 * fraction, 100.0 * settings_.maxRemovedFraction,
+                        report_.removedAt.x(), report_.removedAt.y()),
+            "fluid", stepIndex, t,
+            "raise the walls or enlarge the domain (constant/fvpProperties.yaml domain, or "
+            "particleGen's), or accept the loss: a larger leavingDomain.maxFraction");
 }
 
 void FvpSystem::setDensities(std::span<const double> rho) {
@@ -1180,6 +1228,7 @@ void FvpSystem::finishStep(double t, double dt, long stepIndex) {
         stabilize(dt);
     if (settings_.wallGuard)
         guardWalls();
+    removeLeavingFluid(t + dt, stepIndex);
     checkFinite(t + dt, stepIndex);
     double umax = 0.0;
     for (std::size_t i = 0; i < n; ++i)

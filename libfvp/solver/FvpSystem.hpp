@@ -26,6 +26,9 @@
 //       dynamic stabilizer (`dynamicStabilizer`, off; DynamicStabilizer.hpp), velocities only,
 //           on the final positions (those the next step starts from);
 //       wall guard, last, so that it catches a shift or collision split through a wall row;
+//   then fluid outside the domain becomes inactive (METHOD §0; fvpProperties `leavingDomain`:
+//   remove, the default, counted in the step report and the state, until more than maxFraction
+//   of the fluid is gone; or stop), a solid particle outside it stops the run;
 //   then the CFL rate for the next step (eq. 21, METHOD §6.2): halve dt while C >= epsilon,
 //   double it after recoverySteps quiet steps (C(2 dt) < epsilon/2), never above controlDict's
 //   maxDeltaT.
@@ -90,6 +93,9 @@ struct FvpStepReport {
     Label shifted = 0;                  ///< fluid particles moved by particle shifting
     double maxShift = 0.0;              ///< largest shift |dr_i|, m
     Label stabilized = 0;               ///< fluid particles corrected by the dynamic stabilizer
+    Label removed = 0;                  ///< fluid particles that left the domain (removed)
+    Label removedTotal = 0;             ///< ... since the start of the run (t = 0)
+    Vector removedAt = Vector::Zero();  ///< where the last one left, m
     double maxSpeed = 0.0;              ///< m/s
     Vector maxSpeedAt = Vector::Zero(); ///< where, m
 };
@@ -188,6 +194,10 @@ private:
     double courantRate() const;
     void updateController(double dt);
     void checkFinite(double t, long stepIndex) const;
+    bool insideDomain(const Vector& x) const; ///< true without a domain
+    /// leavingDomain.fluid = remove: fluid outside the domain becomes inactive (METHOD §0);
+    /// more than leavingDomain.maxFraction of the fluid removed is a NumericalError.
+    void removeLeavingFluid(double t, long stepIndex);
     bool moves(Label i) const;
     NumericalError solverError(const char* system, const LinearSolveReport& r, double t,
                                long stepIndex, long corrector) const;
@@ -208,6 +218,7 @@ private:
     PeriodicBox box_; ///< periodic axes of the domain
     double maxDeltaT_;
     Timers* timers_;
+    Label removedFluid_ = 0; ///< fluid particles removed since t = 0 (state: fvp.removedFluid)
 
     CflController controller_; ///< METHOD §6.2, part of the state
 

@@ -709,19 +709,32 @@ TEST(FvpSystem, SurfaceKernelOnAnotherLatticeIsAnInputError) {
     EXPECT_NO_THROW(FvpSystem(settingsFrom(plateMotion, same), tinyFluid(), maxDeltaT));
 }
 
-TEST(FvpSystem, FluidOutsideTheDomainIsANumericalErrorNamingTheParticle) {
+/// The tiny fluid with its last `count` fluid particles (top right of the block) put above the
+/// domain's top (0.012 m); their indices.
+std::vector<Label> pushFluidOut(FluidState& fluid, int count) {
+    auto& type = fluid.particles.get<std::int32_t>(field::type);
+    auto& x = fluid.particles.get<Vector>(field::position);
+    std::vector<Label> victims;
+    for (std::size_t i = type.size(); i-- > 0 && static_cast<int>(victims.size()) < count;)
+        if (type[i] == code(ParticleType::Fluid)) {
+            x[i] = Vector(0.001 * static_cast<double>(victims.size() + 1), 0.02);
+            victims.push_back(static_cast<Label>(i));
+        }
+    return victims;
+}
+
+Label countType(const FvpSystem& s, ParticleType t) {
+    const auto& type = s.particles().get<std::int32_t>(field::type);
+    return static_cast<Label>(std::count(type.begin(), type.end(), code(t)));
+}
+
+TEST(FvpSystem, FluidOutsideTheDomainStopsTheRunWhenAskedNamingTheParticle) {
     registerCoreModels();
     registerFvpModels();
     FluidState fluid = tinyFluid();
-    auto& type = fluid.particles.get<std::int32_t>(field::type);
-    auto& x = fluid.particles.get<Vector>(field::position);
-    Label victim = -1;
-    for (std::size_t i = 0; i < type.size(); ++i)
-        if (type[i] == code(ParticleType::Fluid))
-            victim = static_cast<Label>(i); // the last fluid particle (top right of the block)
-    ASSERT_GE(victim, 0);
-    x[at(victim)] = Vector(0.005, 0.02); // above the domain's top (0.012)
-    FvpSystem s(settingsFrom(plateMotion), std::move(fluid), maxDeltaT);
+    const Label victim = pushFluidOut(fluid, 1).at(0);
+    FvpSystem s(settingsFrom(std::string(plateMotion) + "leavingDomain: { fluid: stop }\n"),
+                std::move(fluid), maxDeltaT);
     try {
         s.advance(0.0, s.maxDeltaT(0.0), 1);
         ADD_FAILURE() << "no error for a fluid particle outside the domain";
@@ -731,6 +744,89 @@ TEST(FvpSystem, FluidOutsideTheDomainIsANumericalErrorNamingTheParticle) {
             << m;
         EXPECT_NE(m.find(fmt::format("fluid particle {}", victim)), std::string::npos) << m;
         EXPECT_NE(m.find("enlarge the domain"), std::string::npos) << m;
+        EXPECT_NE(m.find("leavingDomain: { fluid: remove }"), std::string::npos) << m;
+    }
+}
+
+TEST(FvpSystem, FluidOutsideTheDomainBecomesInactiveCountedInTheReportAndTheState) {
+    registerCoreModels();
+    registerFvpModels();
+    const ThreadCount tc(1);
+    FluidState fluid = tinyFluid();
+    const Label victim = pushFluidOut(fluid, 1).at(0);
+    const FvpSettings settings = settingsFrom(plateMotion); // leavingDomain: the default, remove
+    FvpSystem s(settings, std::move(fluid), maxDeltaT);
+    const Label fluidBefore = countType(s, ParticleType::Fluid);
+    double t = 0.0;
+    const double dt = s.maxDeltaT(t);
+    s.advance(t, dt, 1);
+    t += dt;
+    EXPECT_EQ(s.particles().get<std::int32_t>(field::type)[at(victim)],
+              code(ParticleType::Inactive));
+    EXPECT_EQ(s.particles().get<Vector>(field::velocity)[at(victim)], Vector::Zero());
+    EXPECT_EQ(countType(s, ParticleType::Fluid), fluidBefore - 1);
+    EXPECT_EQ(s.lastStep().removed, 1);
+    EXPECT_EQ(s.lastStep().removedTotal, 1);
+    EXPECT_NE(
+        formatStepReport(s.lastStep()).find("left the domain 1 (total 1, last at (0.001, 0.02))"),
+        std::string::npos)
+        << formatStepReport(s.lastStep());
+
+    // The next step removes nothing more, the total stays, also through a restart.
+    s.advance(t, s.maxDeltaT(t), 2);
+    t += s.lastStep().deltaT;
+    EXPECT_EQ(s.lastStep().removed, 0);
+    EXPECT_EQ(s.lastStep().removedTotal, 1);
+    const auto file = tempFile("removed");
+    {
+        StateWriter w;
+        s.writeState(w);
+        w.write(file);
+    }
+    const StateReader r = StateReader::read(file);
+    std::filesystem::remove(file);
+    EXPECT_EQ(r.getInt("fvp.removedFluid"), 1);
+    FvpSystem restarted(settings, readFluidState(r), maxDeltaT);
+    restarted.readState(r, maxDeltaT);
+    restarted.advance(t, restarted.maxDeltaT(t), 3);
+    EXPECT_EQ(restarted.lastStep().removedTotal, 1);
+    EXPECT_EQ(countType(restarted, ParticleType::Fluid), fluidBefore - 1);
+    EXPECT_NE(formatStepReport(restarted.lastStep()).find("left the domain 0 (total 1)"),
+              std::string::npos)
+        << formatStepReport(restarted.lastStep());
+}
+
+TEST(FvpSystem, RemovingMoreThanMaxFractionOfTheFluidIsANumericalError) {
+    registerCoreModels();
+    registerFvpModels();
+    FluidState fluid = tinyFluid();
+    const auto& type = fluid.particles.get<std::int32_t>(field::type);
+    const auto nFluid = std::count(type.begin(), type.end(), code(ParticleType::Fluid));
+    pushFluidOut(fluid, 2);
+    // Two of the fluid particles gone: allowed at 2/n, an error just below it.
+    const double fraction = 2.0 / static_cast<double>(nFluid);
+    const auto withFraction = [&](double f) {
+        return settingsFrom(std::string(plateMotion) +
+                            fmt::format("leavingDomain: {{ maxFraction: {:.17g} }}\n", f));
+    };
+    {
+        FluidState copy = fluid;
+        FvpSystem s(withFraction(fraction), std::move(copy), maxDeltaT);
+        EXPECT_NO_THROW(s.advance(0.0, s.maxDeltaT(0.0), 1));
+        EXPECT_EQ(s.lastStep().removed, 2);
+    }
+    FvpSystem s(withFraction(0.99 * fraction), std::move(fluid), maxDeltaT);
+    try {
+        s.advance(0.0, s.maxDeltaT(0.0), 1);
+        ADD_FAILURE() << "no error for more fluid removed than maxFraction";
+    } catch (const NumericalError& e) {
+        const std::string m = e.paragraph();
+        EXPECT_NE(m.find(fmt::format("2 fluid particles ({:.3g} % of the fluid) have left the "
+                                     "domain, more than leavingDomain.maxFraction",
+                                     100.0 * fraction)),
+                  std::string::npos)
+            << m;
+        EXPECT_NE(m.find("raise the walls"), std::string::npos) << m;
     }
 }
 

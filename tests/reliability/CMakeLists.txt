@@ -1,7 +1,8 @@
 # Reliability of real solver runs (label reliability, in the default set; about a minute in all):
 #   killRestart.*       kill -9 at random (seeded) moments, restart from latestTime, compare
 #                       every time directory and the final state bitwise with an unbroken run
-#   numericalFailure.*  PPE that does not converge, fluid or a body leaving the domain: exit 3,
+#   numericalFailure.*  PPE that does not converge, fluid or a body leaving the domain (fluid:
+#                       with leavingDomain.fluid stop, or more than maxFraction removed): exit 3,
 #                       the message, the last good state in crash/<t>/, nothing overwritten
 set(reliability_cases ${CMAKE_CURRENT_SOURCE_DIR}/cases)
 set(reliability_bin $<TARGET_FILE_DIR:fvpRun>)
@@ -15,7 +16,7 @@ add_test(NAME reliability.killRestart.demFlow
 set_tests_properties(reliability.killRestart.fvpDemFlow reliability.killRestart.demFlow
     PROPERTIES LABELS reliability TIMEOUT 300)
 
-foreach(scenario ppe fluidLeavesDomain bodyLeavesDomain coupledPpe)
+foreach(scenario ppe fluidLeavesDomain fluidLost bodyLeavesDomain coupledPpe)
     add_test(NAME reliability.numericalFailure.${scenario}
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/numericalFailure.sh ${reliability_bin}
                 ${reliability_cases} ${scenario})

@@ -8,7 +8,10 @@
 # Scenarios (cases in <casesDir>):
 #   ppe                fvpFlow, smallTank run to 0.004 s, then continued with a pressure solver
 #                      limited to 1 iteration: the PPE does not converge in the next step
-#   fluidLeavesDomain  fvpFlow, fallingBlock: water in free fall leaves the domain
+#   fluidLeavesDomain  fvpFlow, fallingBlock with leavingDomain: { fluid: stop }: water in free
+#                      fall leaves the domain
+#   fluidLost          fvpFlow, fallingBlock (fluid leaving is removed, the default): its whole
+#                      bottom row leaves at once, more than leavingDomain.maxFraction (1 %)
 #   bodyLeavesDomain   demFlow, fallingDisc: a disc in free fall leaves the DEM domain
 #   coupledPpe         fvpDemFlow, sinkingCylinder run to 0.008 s, then the 1-iteration PPE
 # The failing run must exit with 3 and print the message, where: (entity, step, time) and note:
@@ -61,10 +64,17 @@ ppe)
               "^  note:  the last good state \(step 40, time 0\.004 s\) is in crash/0\.004/; it equals time directory 0\.004/, from which startFrom: latestTime restarts$") ;;
 fluidLeavesDomain)
     solver=fvpFlow; setup fallingBlock
+    echo 'leavingDomain: { fluid: stop }' >>"$work/constant/fvpProperties.yaml"
     patterns=("^$solver: Numerical error: particle [0-9]+ left the domain at \($num, -0\.016$num\) m$"
               "^  where: fluid particle [0-9]+, step [0-9]+, time 0\.0[56]$num s$"
               "^  fix:   enlarge the domain"
               "^  note:  the last good state \(step [0-9]+, time 0\.0[56]$num s\) is in (crash/0\.0[56][0-9]*)/; the last time directory written is 0\.0[46]/\. To continue from the last good state once the cause is fixed, copy it into the case: cp -r crash/(0\.0[56][0-9]*) \\2$") ;;
+fluidLost)
+    solver=fvpFlow; setup fallingBlock
+    patterns=("^$solver: Numerical error: [0-9]+ fluid particles \($num % of the fluid\) have left the domain, more than leavingDomain\.maxFraction = 1 %; the last at \($num, -0\.016$num\) m$"
+              "^  where: fluid, step [0-9]+, time 0\.0[56]$num s$"
+              "^  fix:   raise the walls or enlarge the domain"
+              "^  note:  the last good state \(step [0-9]+, time 0\.0[56]$num s\) is in (crash/0\.0[56][0-9]*)/") ;;
 bodyLeavesDomain)
     solver=demFlow; setup fallingDisc
     patterns=("^$solver: Numerical error: body 0 left the domain \[0, 0\.1\] x \[0, 0\.1\] m: it is at \(0\.05, -$num\) m with velocity \(0, -$num\) m/s$"

@@ -1,4 +1,4 @@
-# Failure case (numericalFailure.sh fluidLeavesDomain): a block of water without a tank falls
+# Failure case (numericalFailure.sh fluidLeavesDomain and fluidLost): a block of water without a tank falls
 # out of the domain (its bottom crosses y = -0.016 m at about t = 0.057 s).
 solver: fvpFlow
 startFrom: latestTime
