@@ -58,6 +58,9 @@ public:
     virtual std::string stepSummary() const { return {}; }
     /// Printed once at start-up: active modules, effective parameters.
     virtual void printSetup(std::ostream&) const {}
+    /// Printed once at the end of the run, before the profile: what the whole run did that a
+    /// user must not miss in the step lines (fluid that left the domain). Nothing by default.
+    virtual void printSummary(std::ostream&) const {}
     /// checkCase, after readState(): add every problem of the setup that a run would meet
     /// only later or never report — overlapping particles or bodies, particles outside the
     /// domain, bodies in walls, inconsistent time steps. Problems are added, not thrown;

@@ -94,6 +94,10 @@ std::string CoupledSolver::stepSummary() const {
     return s;
 }
 
+void CoupledSolver::printSummary(std::ostream& os) const {
+    printFluidSummary(os, fluid());
+}
+
 void CoupledSolver::printSetup(std::ostream& os) const {
     printFluidDictionaries(os, fvp_, "fvpDemFlow");
     if (!coupled_) {

@@ -44,6 +44,7 @@ public:
     const ParticleSet& particles() const override;
     std::string stepSummary() const override;
     void printSetup(std::ostream& os) const override;
+    void printSummary(std::ostream& os) const override;
     void checkSetup(CaseProblems& problems, const std::string& stateFile) const override;
     double workPerStep() const override;
 

@@ -45,6 +45,7 @@ public:
     const ParticleSet& particles() const override;
     std::string stepSummary() const override;
     void printSetup(std::ostream& os) const override;
+    void printSummary(std::ostream& os) const override;
     void checkSetup(CaseProblems& problems, const std::string& stateFile) const override;
     double workPerStep() const override;
 
@@ -68,5 +69,9 @@ void printFluidDictionaries(std::ostream& os, const FvpSettings& settings, const
 
 /// One-line summary of a step report (shared with the coupled solver).
 std::string formatStepReport(const FvpStepReport& r);
+
+/// The fluid's end-of-run lines: fluid removed because it left the domain (nothing if none;
+/// shared with the coupled solver).
+void printFluidSummary(std::ostream& os, const FvpSystem& fluid);
 
 } // namespace fvp

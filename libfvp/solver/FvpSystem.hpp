@@ -154,6 +154,8 @@ public:
     const PrescribedMotion* motionOf(std::size_t g) const { return motion_[g].get(); }
     std::span<const BoundaryForce> boundaryForces() const { return forces_; }
     const FvpStepReport& lastStep() const { return report_; }
+    /// Fluid particles removed because they left the domain since t = 0 (leavingDomain).
+    Label removedFluid() const { return removedFluid_; }
     const Kernel& kernel() const { return *kernel_; }
     /// The periodic box (no periodic axis unless fvpProperties sets `periodic`).
     const PeriodicBox& periodicBox() const { return box_; }
