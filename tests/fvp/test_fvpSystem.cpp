@@ -515,6 +515,19 @@ FluidState tinyFluid() {
     return readFluidState(tinyState());
 }
 
+/// The state file of `system` as a restart reads it (written to a temporary file, read back).
+StateReader writtenState(const FvpSystem& system, const std::string& name) {
+    const auto file = tempFile(name);
+    {
+        StateWriter w;
+        system.writeState(w);
+        w.write(file);
+    }
+    StateReader r = StateReader::read(file);
+    std::filesystem::remove(file);
+    return r;
+}
+
 constexpr double maxDeltaT = 1.0e-4;
 
 /// Everything a step changes, for bitwise comparison.
@@ -667,14 +680,7 @@ TEST(FvpSystem, RestartContinuesBitwiseIdentically) {
     const long half = nSteps / 2;
     const double tHalf = run(first, 0.0, 1, half);
 
-    const auto file = tempFile("restart");
-    {
-        StateWriter w;
-        first.writeState(w);
-        w.write(file);
-    }
-    const StateReader r = StateReader::read(file);
-    std::filesystem::remove(file);
+    const StateReader r = writtenState(first, "restart");
     EXPECT_TRUE(r.has("fvp.timeStep.deltaT"));
     EXPECT_TRUE(r.has("particles/pressureGuess"));
     FvpSystem second(settings, readFluidState(r), maxDeltaT);
@@ -777,14 +783,7 @@ TEST(FvpSystem, FluidOutsideTheDomainBecomesInactiveCountedInTheReportAndTheStat
     t += s.lastStep().deltaT;
     EXPECT_EQ(s.lastStep().removed, 0);
     EXPECT_EQ(s.lastStep().removedTotal, 1);
-    const auto file = tempFile("removed");
-    {
-        StateWriter w;
-        s.writeState(w);
-        w.write(file);
-    }
-    const StateReader r = StateReader::read(file);
-    std::filesystem::remove(file);
+    const StateReader r = writtenState(s, "removed");
     EXPECT_EQ(r.getInt("fvp.removedFluid"), 1);
     FvpSystem restarted(settings, readFluidState(r), maxDeltaT);
     restarted.readState(r, maxDeltaT);
@@ -1046,14 +1045,7 @@ TEST(FvpSystem, PeriodicRestartContinuesBitwiseIdentically) {
     first.readState(initial, maxDeltaT);
     const long half = nSteps / 2;
     const double tHalf = run(first, 0.0, 1, half);
-    const auto file = tempFile("periodicRestart");
-    {
-        StateWriter w;
-        first.writeState(w);
-        w.write(file);
-    }
-    const StateReader r = StateReader::read(file);
-    std::filesystem::remove(file);
+    const StateReader r = writtenState(first, "periodicRestart");
     FvpSystem second(settings, readFluidState(r), maxDeltaT);
     second.readState(r, maxDeltaT);
     const double t2 = run(second, tHalf, half + 1, nSteps - half);
@@ -1234,14 +1226,7 @@ OneStepApart oneStepApart(const std::string& schemes, long steps) {
         std::make_unique<FvpSystem>(settingsFrom(plateMotion), readFluidState(initial), maxDeltaT);
     r.off->readState(initial, maxDeltaT);
     r.t = run(*r.off, 0.0, 1, steps);
-    const auto file = tempFile("oneStepApart");
-    {
-        StateWriter w;
-        r.off->writeState(w);
-        w.write(file);
-    }
-    const StateReader state = StateReader::read(file);
-    std::filesystem::remove(file);
+    const StateReader state = writtenState(*r.off, "oneStepApart");
     r.on = std::make_unique<FvpSystem>(settingsFrom(plateMotion, schemes), readFluidState(state),
                                        maxDeltaT);
     r.on->readState(state, maxDeltaT);

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Rebuild the hydrostatic tank of a state file on the triangular lattice.
 
-  triangularTank.py <state.fvp in> <state.fvp out>
+  triangularTank.py <state.fvp in> <state.fvp out> [--periodic]
 
 The experiment of docs/validation/hydrostatic.md ("The triangular lattice"): water 0.06 m wide
 and 0.12 m deep in the tank of this tutorial (walls to 0.15 m, one wall and two dummy layers), on
@@ -13,6 +13,12 @@ normals (diagonal at the floor's corners, as particleGen writes them). Every oth
 field is reset (velocity and pressure 0, no body). Run particleGen first (for the spacing and
 the file's layout), then this script, and give the kernel `lattice: triangular`
 (system/fvpSchemes.yaml), so that n0 is that of this lattice. numpy only (/usr/bin/python3).
+
+--periodic: no side walls; the water is 28 lattice columns wide (0.0602 m at dl = 2 mm; the
+width printed), periodic along x, on the same floor. Give constant/fvpProperties.yaml
+`periodic: [true, false]` and `domain: { min: [0, ymin], max: [W, 0.15] }` with the printed
+W and ymin (what the script prints as `domain:`). It tells the floor's part in a mode from the
+side walls' (docs/validation/hydrostatic.md, "The triangular lattice").
 """
 import argparse
 import os
@@ -27,6 +33,7 @@ from relaxInitialState import entry, read, write  # noqa: E402
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 ap.add_argument("source", help="state file written by particleGen (0/state.fvp)")
 ap.add_argument("target", help="state file to write (may be the source)")
+ap.add_argument("--periodic", action="store_true", help="periodic along x, no side walls")
 args = ap.parse_args()
 src, dst = args.source, args.target
 e = read(src)
@@ -34,6 +41,8 @@ dl = struct.unpack('<d', entry(e, 'particles.spacing')[3])[0]
 W, H, TOP = 0.06, 0.12, 0.15
 a = dl * (4.0 / 3.0) ** 0.25
 h = a * np.sqrt(3.0) / 2.0
+if args.periodic:
+    W = 28 * a   # a whole number of columns: the lattice tiles the period
 pos, typ, grp, nrm = [], [], [], []
 for k in range(-3, int(TOP / h) + 1):
     y = (k + 0.5) * h
@@ -42,16 +51,20 @@ for k in range(-3, int(TOP / h) + 1):
     off = 0.5 * a * (k % 2) + 0.25 * a   # odd rows shifted by a/2; a/4 centres the pattern
     for m in range(-6, int(W / a) + 8):
         x = m * a + off
+        if args.periodic and not 0.0 <= x < W:
+            continue
         if x <= -3 * a or x >= W + 3 * a:
             continue
-        inside_x = 0.0 < x < W
+        inside_x = 0.0 < x < W or args.periodic
         if y > 0 and inside_x:
             if y < H:
                 pos.append((x, y)); typ.append(0); grp.append(-1); nrm.append((0, 0))
             continue
         if y < 0:   # floor rows (and the corners)
             t = 2 if k == -1 and (-a < x < W + a) else 3
-            if x <= 0:
+            if args.periodic:
+                n = (0, 1)
+            elif x <= 0:
                 n = (0.7071067811865476, 0.7071067811865476) if x <= -0.5 * a else (0, 1)
             elif x >= W:
                 n = (-0.7071067811865476, 0.7071067811865476) if x >= W + 0.5 * a else (0, 1)
@@ -68,6 +81,8 @@ pos = np.array(pos); typ = np.array(typ, '<i4'); grp = np.array(grp, '<i4'); nrm
 n = len(typ)
 print('particles', n, 'fluid', (typ == 0).sum(), 'wall', (typ == 2).sum(), 'dummy', (typ == 3).sum(),
       'fluid volume / (W H)', (typ == 0).sum() * dl * dl / (W * H))
+if args.periodic:
+    print(f'domain: {{ min: [0, {-3.5 * h:.9g}], max: [{W:.17g}, {TOP}] }}')
 out = []
 for key, kind, count, payload in e:
     if key == 'particles@count':
