@@ -602,6 +602,19 @@ NumericalError FvpSystem::solverError(const char* system, const LinearSolveRepor
         "ppe.compressibility (a fluid region without free surface makes the PPE singular)");
 }
 
+NumericalError FvpSystem::noReferencePressureError(double t, long stepIndex, long corrector) const {
+    return NumericalError(
+        fmt::format("no particle of the pressure system is on the free surface in PISO "
+                    "corrector {} (n_i >= beta n0 everywhere): without a p = 0 particle the "
+                    "PPE fixes the pressure only up to a constant and is singular",
+                    corrector + 1),
+        "pressure system", stepIndex, t,
+        "a fluid without a free surface (a closed box) needs ppe.compressibility > 0 (e.g. "
+        "tutorials/fvp/poiseuille); a free surface whose top row was compressed above beta n0 "
+        "needs the 2.1 dl surface kernel (freeSurface.kernel, METHOD §5.1) or a larger "
+        "freeSurface.beta");
+}
+
 void FvpSystem::solvePressure(double dt, double t, long stepIndex, long corrector) {
     const std::size_t n = at(particles_.size());
     const Stencil st(neighbours(), w_, pressureTypes_, invR_);
@@ -610,13 +623,16 @@ void FvpSystem::solvePressure(double dt, double t, long stepIndex, long correcto
         resizeWithSlack(a_, w_.size());
         ops::ppeCoefficients(st, coeffs_, rho_, a_);
         unknown_.resize(n);
+        bool anyDirichlet = false;
         for (std::size_t i = 0; i < n; ++i) {
             const std::int32_t ty = pressureTypes_[i];
-            unknown_[i] = (ty >= 0 && ty < numParticleTypes &&
-                           traits(static_cast<ParticleType>(ty)).ppeUnknown && !surface_[i])
-                              ? 1
-                              : 0;
+            const bool inPpe = ty >= 0 && ty < numParticleTypes &&
+                               traits(static_cast<ParticleType>(ty)).ppeUnknown;
+            unknown_[i] = inPpe && !surface_[i] ? 1 : 0;
+            anyDirichlet = anyDirichlet || (inPpe && surface_[i]);
         }
+        if (!anyDirichlet && settings_.compressibility == 0.0)
+            throw noReferencePressureError(t + dt, stepIndex, corrector);
         if (settings_.pressureOrderingBands)
             pressureMap_.build(unknown_, spatialOrder_.order());
         else

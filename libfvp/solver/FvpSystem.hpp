@@ -203,6 +203,8 @@ private:
     bool moves(Label i) const;
     NumericalError solverError(const char* system, const LinearSolveReport& r, double t,
                                long stepIndex, long corrector) const;
+    /// No Dirichlet (free-surface) particle in the PPE and no compressibility: singular.
+    NumericalError noReferencePressureError(double t, long stepIndex, long corrector) const;
 
     FvpSettings settings_;
     ParticleSet particles_;

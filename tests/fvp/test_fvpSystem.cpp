@@ -829,6 +829,37 @@ TEST(FvpSystem, RemovingMoreThanMaxFractionOfTheFluidIsANumericalError) {
     }
 }
 
+TEST(FvpSystem, APressureSystemWithoutFreeSurfaceIsANumericalErrorNamingTheCause) {
+    // Water filling a closed box: no particle has n_i < beta n0, nothing fixes the pressure's
+    // constant. With compressibility the same box runs.
+    const char* const closedBox = "generators:\n"
+                                  "  water:\n    type: fluidBlock\n"
+                                  "    fluidBlock: { min: [0, 0], max: [0.01, 0.01] }\n"
+                                  "  box:\n    type: tank\n"
+                                  "    tank: { min: [0, 0], max: [0.01, 0.01], walls: [floor, "
+                                  "left, right, top] }\n";
+    const StateReader state = sceneState(closedBox, Vector(-0.004, -0.004), Vector(0.014, 0.014));
+    {
+        FvpSystem s(settingsFrom("{}"), readFluidState(state), maxDeltaT);
+        try {
+            s.advance(0.0, s.maxDeltaT(0.0), 1);
+            ADD_FAILURE() << "no error for a pressure system without a free surface";
+        } catch (const NumericalError& e) {
+            const std::string m = e.paragraph();
+            EXPECT_NE(m.find("no particle of the pressure system is on the free surface in PISO "
+                             "corrector 1"),
+                      std::string::npos)
+                << m;
+            EXPECT_NE(m.find("ppe.compressibility > 0"), std::string::npos) << m;
+            EXPECT_EQ(e.step(), 1);
+        }
+    }
+    FvpSystem s(settingsFrom("{}", "ppe: { compressibility: 1.0e-6 }\n"), readFluidState(state),
+                maxDeltaT);
+    EXPECT_NO_THROW(s.advance(0.0, s.maxDeltaT(0.0), 1));
+    EXPECT_EQ(s.lastStep().surfaceParticles, 0);
+}
+
 TEST(FvpSystem, ANonFiniteVelocityIsANumericalErrorNamingTheParticleStepAndTime) {
     registerCoreModels();
     registerFvpModels();

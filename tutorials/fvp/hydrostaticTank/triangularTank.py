@@ -34,11 +34,13 @@ ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDe
 ap.add_argument("source", help="state file written by particleGen (0/state.fvp)")
 ap.add_argument("target", help="state file to write (may be the source)")
 ap.add_argument("--periodic", action="store_true", help="periodic along x, no side walls")
+ap.add_argument("--wall-top", type=float, default=0.15,
+                help="height of the side walls, m (default 0.15; 0.12 ends them at the water line)")
 args = ap.parse_args()
 src, dst = args.source, args.target
 e = read(src)
 dl = struct.unpack('<d', entry(e, 'particles.spacing')[3])[0]
-W, H, TOP = 0.06, 0.12, 0.15
+W, H, TOP = 0.06, 0.12, args.wall_top
 a = dl * (4.0 / 3.0) ** 0.25
 h = a * np.sqrt(3.0) / 2.0
 if args.periodic:

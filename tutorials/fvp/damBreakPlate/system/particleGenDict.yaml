@@ -4,7 +4,7 @@
 # its dry side (METHOD §5.4).
 startTime: 0
 spacing: 1.0e-3
-# Fluid leaving the domain stops the run, boundary particles leaving it are removed. The tank's
+# Fluid leaving the domain is removed (counted; leavingDomain), so are boundary particles. The tank's
 # top is open and the splash does not stay in it: the run-up at the right wall climbs to
 # y = 0.41 m (t = 0.47 s), water spills over the right wall's top from t = 0.53 s and spray flies
 # over the left wall's top (at y = 0.29 m, t = 0.56 s). So the domain reaches well above and

@@ -5,8 +5,9 @@
 # cylinder). The cylinders settle from t = -1 s; the plate is pulled up at 2 m/s from t = 0.
 startTime: -1
 spacing: @DL@
-# Fluid leaving the domain stops the run: the domain reaches above and beside the open tank for
-# the splash (tutorials/fvp/damBreakPlate/README.md).
+# Fluid leaving the domain is removed and counted in the log (leavingDomain, docs/userGuide.md);
+# the domain reaches above and beside the open tank so that the splash stays in the simulation
+# (tutorials/fvp/damBreakPlate/README.md).
 domain: { min: [-0.1, -0.1], max: [0.36, 0.5] }
 generators:
   water:
