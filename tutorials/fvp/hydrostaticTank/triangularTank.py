@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Rebuild the hydrostatic tank of a state file on the triangular lattice.
 
-  triangularTank.py <state.fvp in> <state.fvp out> [--periodic]
+  triangularTank.py <state.fvp in> <state.fvp out> [--periodic] [--wall-top H]
 
 The experiment of docs/validation/hydrostatic.md ("The triangular lattice"): water 0.06 m wide
 and 0.12 m deep in the tank of this tutorial (walls to 0.15 m, one wall and two dummy layers), on
