@@ -623,15 +623,17 @@ void FvpSystem::solvePressure(double dt, double t, long stepIndex, long correcto
         resizeWithSlack(a_, w_.size());
         ops::ppeCoefficients(st, coeffs_, rho_, a_);
         unknown_.resize(n);
-        bool anyDirichlet = false;
+        bool anyDirichlet = false, anyUnknown = false;
         for (std::size_t i = 0; i < n; ++i) {
             const std::int32_t ty = pressureTypes_[i];
             const bool inPpe = ty >= 0 && ty < numParticleTypes &&
                                traits(static_cast<ParticleType>(ty)).ppeUnknown;
             unknown_[i] = inPpe && !surface_[i] ? 1 : 0;
             anyDirichlet = anyDirichlet || (inPpe && surface_[i]);
+            anyUnknown = anyUnknown || unknown_[i];
         }
-        if (!anyDirichlet && settings_.compressibility == 0.0)
+        // (No unknown at all, every fluid particle gone: nothing to solve, nothing singular.)
+        if (anyUnknown && !anyDirichlet && settings_.compressibility == 0.0)
             throw noReferencePressureError(t + dt, stepIndex, corrector);
         if (settings_.pressureOrderingBands)
             pressureMap_.build(unknown_, spatialOrder_.order());
