@@ -249,11 +249,18 @@ RunResult runCase(const DriverOptions& options, std::ostream& log) {
     RunResult result;
     std::string lastWrittenName = start.name;
     double lastWrittenValue = start.value;
-    // The name of time t: more digits when the default precision would repeat the last name.
+    // The name of time t: more digits when the default precision would repeat the last name
+    // of another time. The same time is the same name: a start directory's name (0.8869) and
+    // the value restored from its state (0.88689999999999...) differ in the last bits, and a
+    // crash right after the start got a second name for that time.
+    auto isLastWritten = [&](double t) {
+        return std::abs(t - lastWrittenValue) <= 1e-12 * (1 + std::abs(t));
+    };
     auto uniqueTimeName = [&](double t) {
         int precision = time.precision();
         std::string name = timeName(t, precision);
-        while (name == lastWrittenName && t != lastWrittenValue && precision < 17)
+        const bool sameTime = isLastWritten(t);
+        while (name == lastWrittenName && !sameTime && precision < 17)
             name = timeName(t, ++precision);
         return name;
     };
@@ -323,7 +330,7 @@ RunResult runCase(const DriverOptions& options, std::ostream& log) {
                     fmt::format("the last good state (step {}, time {:.9g} s) is in {}/; ",
                                 lastGood.info.index, lastGood.info.value, where);
                 e.setNote(saved +
-                          (lastGood.info.value == lastWrittenValue
+                          (isLastWritten(lastGood.info.value)
                                ? fmt::format("it equals time directory {}/, from which "
                                              "startFrom: latestTime restarts",
                                              lastWrittenName)

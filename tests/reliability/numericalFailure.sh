@@ -120,5 +120,17 @@ expectLine "is in $lastGood-2/"
     { diff <(echo "$before") <(tree) || true; fail "the second failing run changed what the first wrote"; }
 cmp -s "$work/$lastGood/state.fvp" "$work/$lastGood-2/state.fvp" ||
     fail "the second last good state differs from the first"
+# Once more from the last good state copied into the case, as the note says (cp -r crash/<t>
+# <t>): the step that failed fails again at once, and its last good state is that time
+# directory, under the same name (a time restored from a state differs from the directory's
+# name in the last bits; it once got a second, 14-digit name).
+if [ "$scenario" = fluidLeavesDomain ]; then
+    t=${lastGood#crash/}
+    cp -r "$work/$lastGood" "$work/$t"
+    rm -f "$work/$t/error.txt"
+    run
+    [ "$code" -eq 3 ] || fail "run from the copied last good state: exit code $code, expected 3"
+    expectLine "is in $lastGood-3/; it equals time directory $t/, from which startFrom: latestTime restarts"
+fi
 echo "numericalFailure $scenario: OK (exit 3; last good state in $lastGood/ and $lastGood-2/; earlier files unchanged)"
 echo "-- output of the second failing run:"; cat "$work/out"
