@@ -422,11 +422,7 @@ RunResult runCase(const DriverOptions& options, std::ostream& log) {
     }
     result.time = time.value();
 
-    {
-        std::ostringstream summary;
-        module->printSummary(summary);
-        log << summary.str();
-    }
+    module->printSummary(log);
     const double wall = wallSeconds();
     log << fmt::format("\n{} steps in {:.3f} s wall time", result.steps, wall);
     if (wall > 0 && result.steps > 0)

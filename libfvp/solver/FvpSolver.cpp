@@ -3,7 +3,6 @@
 #include "libcore/driver/Case.hpp"
 #include "libcore/io/StateFile.hpp"
 #include "libcore/time/Time.hpp"
-#include "libfvp/particles/ParticleType.hpp"
 
 #include <fmt/format.h>
 
@@ -71,16 +70,11 @@ void printFluidDictionaries(std::ostream& os, const FvpSettings& settings, const
 }
 
 void printFluidSummary(std::ostream& os, const FvpSystem& fluid) {
-    const Label removed = fluid.removedFluid();
-    if (removed == 0)
+    if (fluid.removedFluid() == 0)
         return;
-    const auto& type = fluid.particles().get<std::int32_t>(field::type);
-    const auto remaining = static_cast<Label>(
-        std::count(type.begin(), type.end(), static_cast<std::int32_t>(ParticleType::Fluid)));
-    os << fmt::format(
-        "\nFluid that left the domain: {} particles ({:.3g} % of the fluid), "
-        "removed (constant/fvpProperties.yaml leavingDomain)\n",
-        removed, 100.0 * static_cast<double>(removed) / static_cast<double>(remaining + removed));
+    os << fmt::format("\nFluid that left the domain: {} particles ({:.3g} % of the fluid), "
+                      "removed (constant/fvpProperties.yaml leavingDomain)\n",
+                      fluid.removedFluid(), 100.0 * fluid.removedFluidFraction());
 }
 
 void FvpSolver::printSummary(std::ostream& os) const {

@@ -1107,6 +1107,12 @@ void FvpSystem::checkFinite(double t, long stepIndex) const {
     }
 }
 
+double FvpSystem::removedFluidFraction() const {
+    const auto remaining = static_cast<Label>(std::count(
+        f_->type.begin(), f_->type.end(), static_cast<std::int32_t>(ParticleType::Fluid)));
+    return static_cast<double>(removedFluid_) / static_cast<double>(remaining + removedFluid_);
+}
+
 bool FvpSystem::insideDomain(const Vector& x) const {
     return !hasDomain_ ||
            ((x.array() >= domainMin_.array()).all() && (x.array() <= domainMax_.array()).all());
@@ -1136,9 +1142,7 @@ void FvpSystem::removeLeavingFluid(double t, long stepIndex) {
     removedFluid_ += removed;
     report_.removed = removed;
     report_.removedTotal = removedFluid_;
-    const auto remaining = static_cast<Label>(std::count(f_->type.begin(), f_->type.end(), fluid));
-    const double fraction =
-        static_cast<double>(removedFluid_) / static_cast<double>(remaining + removedFluid_);
+    const double fraction = removedFluidFraction();
     if (fraction > settings_.maxRemovedFraction)
         throw NumericalError(
             fmt::format("{} fluid particles ({:.3g} % of the fluid) have left the domain, more "

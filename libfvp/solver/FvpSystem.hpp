@@ -156,6 +156,8 @@ public:
     const FvpStepReport& lastStep() const { return report_; }
     /// Fluid particles removed because they left the domain since t = 0 (leavingDomain).
     Label removedFluid() const { return removedFluid_; }
+    /// removedFluid() over the fluid particles there were (the removed ones included).
+    double removedFluidFraction() const;
     const Kernel& kernel() const { return *kernel_; }
     /// The periodic box (no periodic axis unless fvpProperties sets `periodic`).
     const PeriodicBox& periodicBox() const { return box_; }
