@@ -35,3 +35,8 @@ add_test(NAME docs.userGuideDefaultsMatch
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkUserGuideDefaults.py $<TARGET_FILE:fvpInfo>
             $<TARGET_FILE:fvpDictionary> ${PROJECT_SOURCE_DIR}/docs/userGuide.md)
 set_tests_properties(docs.userGuideDefaultsMatch PROPERTIES LABELS docs TIMEOUT 60)
+
+# The lattice growth rates docs/validation/hydrostatic.md quotes (pminFlutter.py, numpy).
+add_test(NAME docs.pminFlutterRates
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkPminFlutter.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.pminFlutterRates PROPERTIES LABELS docs TIMEOUT 300)

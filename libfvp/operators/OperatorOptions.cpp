@@ -16,8 +16,8 @@ namespace {
 using enumWords::parse;
 using enumWords::words;
 
-constexpr std::array<const char*, 4> gradientFormWords{"pmin", "diff", "paper_literal",
-                                                       "corrected"};
+constexpr std::array<const char*, 5> gradientFormWords{"pmin", "diff", "paper_literal", "corrected",
+                                                       "pmin_corrected"};
 constexpr std::array<const char*, 2> laplacianWords{"paper", "lattice"};
 constexpr std::array<const char*, 2> densityWords{"pair", "own"};
 constexpr std::array<const char*, 2> wallSlipWords{"noslip", "freeslip"};

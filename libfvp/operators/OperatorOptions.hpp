@@ -21,6 +21,11 @@ enum class GradientForm {
     Diff,         ///< `diff`: (phi_j - phi_i), the consistent reading of eq. 12 ([Z09-fix])
     PaperLiteral, ///< `paper_literal`: eq. 12 as printed (inconsistent: dx/dx = 3.586)
     Corrected,    ///< `corrected`: B_i^-1 times the diff sum, diff where B_i is degenerate
+    /// `pmin_corrected`: the corrected gradient plus pmin's repulsion (phi_i - phi^_i) (d/n0)
+    /// sum_j (w/rbar) e_ij; pmin where B_i is degenerate. Exact for a linear field on any
+    /// cloud, repulsive like pmin (docs/validation/hydrostatic.md, "The flutter of the pmin
+    /// gradient").
+    PminCorrected,
 };
 
 /// `lap_norm` (METHOD §3.3): kappa_L = 1 (`paper`) or calibrated on the lattice (`lattice`).

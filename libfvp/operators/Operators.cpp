@@ -83,7 +83,7 @@ Label gradientLoop(const Stencil& s, const OperatorCoefficients& c, std::span<co
         const double phiI = phi[at(i)];
         const auto rowFactor = factor(i);
         double ref = phiI;
-        if constexpr (Form == GradientForm::Pmin) {
+        if constexpr (Form == GradientForm::Pmin || Form == GradientForm::PminCorrected) {
             // p^_i = min(p_i, min_j p_j) over the neighbours of the same sum (dummy excluded).
             for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
                 const Label j = l.indices[k];
@@ -91,7 +91,10 @@ Label gradientLoop(const Stencil& s, const OperatorCoefficients& c, std::span<co
                     ref = std::min(ref, phi[at(j)]);
             }
         }
+        constexpr bool correctedForm =
+            Form == GradientForm::Corrected || Form == GradientForm::PminCorrected;
         Vector sum = Vector::Zero();
+        Vector stencilAsymmetry = Vector::Zero(); // sum_j f (w/rbar) e, pmin_corrected only
         CorrectionMatrix b = CorrectionMatrix::Zero();
         for (std::size_t k = l.begin(i); k < l.end(i); ++k) {
             const Label j = l.indices[k];
@@ -101,23 +104,32 @@ Label gradientLoop(const Stencil& s, const OperatorCoefficients& c, std::span<co
             const double f = rowFactor(j);
             if constexpr (Form == GradientForm::PaperLiteral) {
                 sum += f * pair::gradientLiteral(g, phiI, phi[at(j)], c.radius);
+            } else if constexpr (Form == GradientForm::PminCorrected) {
+                sum += f * pair::gradient(g, phi[at(j)], phiI);
+                stencilAsymmetry += f * pair::gradient(g, 1.0, 0.0);
             } else {
                 sum += f * pair::gradient(g, phi[at(j)], ref);
             }
-            if constexpr (Form == GradientForm::Corrected)
+            if constexpr (correctedForm)
                 b += pair::correctionMatrix(g);
         }
+        // pmin_corrected: pmin = diff + (phi_i - phi^_i) sum_j (w/rbar) e; the diff part is
+        // corrected, the repulsion kept as it is.
+        Vector repulsion = Vector::Zero();
+        if constexpr (Form == GradientForm::PminCorrected)
+            repulsion = ((phiI - ref) * c.gradient) * stencilAsymmetry;
         if constexpr (Form == GradientForm::PaperLiteral) {
             out[at(i)] = (sign * c.surface) * sum;
-        } else if constexpr (Form == GradientForm::Corrected) {
+        } else if constexpr (correctedForm) {
             Eigen::SelfAdjointEigenSolver<CorrectionMatrix> eigen;
             eigen.computeDirect(b, Eigen::EigenvaluesOnly);
             if (eigen.eigenvalues()(0) >= c.minEigenvalue) {
-                out[at(i)] = sign * b.inverse() * sum;
+                out[at(i)] = sign * (b.inverse() * sum + repulsion);
             } else {
                 // Truncated stencil (free surface, wall with dummy excluded): B_i is near
-                // singular and its inverse would amplify noise; METHOD §12 falls back to diff.
-                out[at(i)] = (sign * c.gradient) * sum;
+                // singular and its inverse would amplify noise; METHOD §12 falls back to diff
+                // (pmin_corrected to pmin).
+                out[at(i)] = sign * (c.gradient * sum + repulsion);
                 return 1;
             }
         } else {
@@ -144,6 +156,9 @@ GradientStats dispatchGradient(const Stencil& s, const OperatorCoefficients& c, 
         break;
     case GradientForm::Corrected:
         stats.fallbacks = gradientLoop<GradientForm::Corrected>(s, c, phi, factor, sign, out);
+        break;
+    case GradientForm::PminCorrected:
+        stats.fallbacks = gradientLoop<GradientForm::PminCorrected>(s, c, phi, factor, sign, out);
         break;
     }
     return stats;

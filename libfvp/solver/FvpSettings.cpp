@@ -108,7 +108,10 @@ ParameterSchema FvpSettings::schemesSchema() {
     s.word("pressureGradient")
         .options(gradientFormNames())
         .defaultValue("pmin")
-        .doc("form of the pressure gradient (METHOD §3.1); div u uses diff");
+        .doc("form of the pressure gradient (METHOD §3.1); div u uses diff. pmin_corrected: "
+             "B_i^-1 times the diff sum plus pmin's repulsion (p_i - p^_i) (d/n0) sum_j "
+             "(w/rbar) e_ij, pmin where B_i is degenerate; removes the flutter of pmin on the "
+             "triangular lattice (docs/validation/hydrostatic.md)");
     {
         std::vector<std::string> forms{"same"};
         for (const std::string& f : gradientFormNames())

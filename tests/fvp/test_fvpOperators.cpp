@@ -75,7 +75,8 @@ TEST_P(FvpOperatorsOnLattice, DiffAndPminGradientsOfLinearFieldsAreExact) {
     const auto phi = scalarField(cloud, [&](const Vector& x) { return 5.0 + gradPhi.dot(x); });
     const auto xOnly = scalarField(cloud, [](const Vector& x) { return x.x(); });
     std::vector<Vector> g(cloud.x.size());
-    for (GradientForm form : {GradientForm::Diff, GradientForm::Pmin, GradientForm::Corrected}) {
+    for (GradientForm form : {GradientForm::Diff, GradientForm::Pmin, GradientForm::Corrected,
+                              GradientForm::PminCorrected}) {
         ops::gradient(cloud.stencil(), paper, form, xOnly, g);
         for (Label i : inner) {
             EXPECT_NEAR(g[at(i)].x(), 1.0, 1e-12) << toString(form) << " particle " << i;
@@ -296,6 +297,39 @@ TEST_P(FvpOperatorsOnJitteredCloud, CorrectedGradientIsExactForLinearFields) {
     EXPECT_EQ(corrected[at(corner)], diff[at(corner)]);
 }
 
+TEST_P(FvpOperatorsOnJitteredCloud, PminCorrectedIsTheCorrectedGradientPlusThePminRepulsion) {
+    // pmin_corrected = corrected + (p_i - p^_i) (d/n0) sum_j (w/rbar) e_ij = corrected + (pmin -
+    // diff), particle by particle, where B_i is regular; pmin itself where it is not. A linear
+    // field and a field with a local minimum. (On the lattice it is exact: ...OnLattice.)
+    const Vector gradPhi(-2.2e3, 0.9e3);
+    const Vector centre(0.5 * h * dl, 0.5 * h * dl);
+    const auto linear = scalarField(cloud, [&](const Vector& x) { return 1.0 + gradPhi.dot(x); });
+    const auto bowl = scalarField(cloud, [&](const Vector& x) {
+        return 1.0 + gradPhi.dot(x) + 4e7 * (x - centre).squaredNorm();
+    });
+    const std::size_t n = cloud.x.size();
+    std::vector<Vector> pc(n), corrected(n), pmin(n), diff(n);
+    for (const auto* phi : {&linear, &bowl}) {
+        const GradientStats stats =
+            ops::gradient(cloud.stencil(), c, GradientForm::PminCorrected, *phi, pc);
+        const GradientStats correctedStats =
+            ops::gradient(cloud.stencil(), c, GradientForm::Corrected, *phi, corrected);
+        ops::gradient(cloud.stencil(), c, GradientForm::Pmin, *phi, pmin);
+        ops::gradient(cloud.stencil(), c, GradientForm::Diff, *phi, diff);
+        EXPECT_EQ(stats.fallbacks, correctedStats.fallbacks);
+        EXPECT_GT(stats.fallbacks, 0);
+        Label repulsive = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const bool fallback = corrected[i] == diff[i];
+            const Vector expected = fallback ? pmin[i] : Vector(corrected[i] + (pmin[i] - diff[i]));
+            EXPECT_LT((pc[i] - expected).norm(), 1e-9 * (gradPhi.norm() + pmin[i].norm()))
+                << "particle " << i;
+            repulsive += !fallback && (pmin[i] - diff[i]).norm() > 1e-3 * gradPhi.norm() ? 1 : 0;
+        }
+        EXPECT_GT(repulsive, 0); // a repulsion to keep, and pc differs from corrected
+    }
+}
+
 TEST_P(FvpOperatorsOnJitteredCloud, PairWeightsAreTheKernelOfEveryPairBitwise) {
     // pairWeights evaluates the kernel once per unordered pair and copies it to the reverse
     // pair: the copy must be what the kernel gives for that pair's own distance, on a jittered
@@ -454,8 +488,9 @@ TEST(FvpOperatorGuard, CloudWithCoincidentAndOverlappingParticlesStaysFinite) {
         EXPECT_GE(s1[at(twin)], k->maxWeight()); // the coincident pair counts w_max in n_i
         for (double v : s1)
             EXPECT_TRUE(std::isfinite(v)) << name;
-        for (GradientForm form : {GradientForm::Pmin, GradientForm::Diff,
-                                  GradientForm::PaperLiteral, GradientForm::Corrected}) {
+        for (GradientForm form :
+             {GradientForm::Pmin, GradientForm::Diff, GradientForm::PaperLiteral,
+              GradientForm::Corrected, GradientForm::PminCorrected}) {
             ops::gradient(st, c, form, phi, v1);
             for (const Vector& v : v1)
                 EXPECT_TRUE(v.allFinite()) << name << " " << toString(form);
@@ -584,8 +619,9 @@ TEST(FvpOperatorDeterminism, BitwiseIdenticalForAnyThreadCount) {
         out.insert(out.end(), local.weights.begin(), local.weights.end());
         ops::numberDensity(st, s);
         keep();
-        for (GradientForm form : {GradientForm::Pmin, GradientForm::Diff,
-                                  GradientForm::PaperLiteral, GradientForm::Corrected}) {
+        for (GradientForm form :
+             {GradientForm::Pmin, GradientForm::Diff, GradientForm::PaperLiteral,
+              GradientForm::Corrected, GradientForm::PminCorrected}) {
             ops::gradient(st, c, form, phi, v);
             keepV();
             ops::pressureAcceleration(st, c, form, GradientDensity::Pair, phi, rho, v);
@@ -628,8 +664,8 @@ TEST(FvpPressureAcceleration, SinglePhaseIsMinusGradientOverRho) {
     const std::vector<double> density(cloud.x.size(), rho);
     std::vector<Vector> a(cloud.x.size());
     for (GradientDensity d : {GradientDensity::Pair, GradientDensity::Own})
-        for (GradientForm form :
-             {GradientForm::Pmin, GradientForm::Diff, GradientForm::Corrected}) {
+        for (GradientForm form : {GradientForm::Pmin, GradientForm::Diff, GradientForm::Corrected,
+                                  GradientForm::PminCorrected}) {
             ops::pressureAcceleration(cloud.stencil(), c, form, d, p, density, a);
             for (Label i : interior(cloud, 8, k->cutoff()))
                 EXPECT_LT((a[at(i)] - Vector(0.0, g)).norm(), 1e-10) << toString(form);
@@ -671,8 +707,8 @@ TEST(FvpOperatorOptions, WordsRoundTripAndTyposAreExplained) {
         EXPECT_EQ(toString(parseGradientDensity(w)), w);
     for (const std::string& w : wallSlipNames())
         EXPECT_EQ(toString(parseWallSlip(w)), w);
-    EXPECT_EQ(gradientFormNames(),
-              (std::vector<std::string>{"pmin", "diff", "paper_literal", "corrected"}));
+    EXPECT_EQ(gradientFormNames(), (std::vector<std::string>{"pmin", "diff", "paper_literal",
+                                                             "corrected", "pmin_corrected"}));
     try {
         parseGradientForm("corected");
         FAIL() << "no error";

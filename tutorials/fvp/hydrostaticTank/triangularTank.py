@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Rebuild the hydrostatic tank of a state file on the triangular lattice.
 
-  triangularTank.py <state.fvp in> <state.fvp out> [--periodic] [--wall-top H]
+  triangularTank.py <state.fvp in> <state.fvp out> [--periodic] [--wall-top H] [--jitter A]
 
 The experiment of docs/validation/hydrostatic.md ("The triangular lattice"): water 0.06 m wide
 and 0.12 m deep in the tank of this tutorial (walls to 0.15 m, one wall and two dummy layers), on
@@ -19,6 +19,11 @@ width printed), periodic along x, on the same floor. Give constant/fvpProperties
 `periodic: [true, false]` and `domain: { min: [0, ymin], max: [W, 0.15] }` with the printed
 W and ymin (what the script prints as `domain:`). It tells the floor's part in a mode from the
 side walls' (docs/validation/hydrostatic.md, "The triangular lattice").
+
+--jitter A: move every fluid particle by a uniform random offset in [-A, A] dl along each axis
+(seeded, the same offsets on every run). The periodic column is exactly uniform along x, so
+without it no mode that breaks that symmetry is ever seeded (docs/validation/hydrostatic.md,
+"A seed for the periodic column").
 """
 import argparse
 import os
@@ -36,6 +41,8 @@ ap.add_argument("target", help="state file to write (may be the source)")
 ap.add_argument("--periodic", action="store_true", help="periodic along x, no side walls")
 ap.add_argument("--wall-top", type=float, default=0.15,
                 help="height of the side walls, m (default 0.15; 0.12 ends them at the water line)")
+ap.add_argument("--jitter", type=float, default=0.0,
+                help="random offset of the fluid particles, in dl (default 0: the exact lattice)")
 args = ap.parse_args()
 src, dst = args.source, args.target
 e = read(src)
@@ -79,7 +86,11 @@ for k in range(-3, int(TOP / h) + 1):
         else:
             t = 2 if x < W + a else 3
             pos.append((x, y)); typ.append(t); grp.append(2); nrm.append((-1, 0))
-pos = np.array(pos); typ = np.array(typ, '<i4'); grp = np.array(grp, '<i4'); nrm = np.array(nrm, float)
+pos = np.array(pos); typ = np.array(typ, '<i4')
+if args.jitter > 0.0:
+    fluid = typ == 0
+    pos[fluid] += args.jitter * dl * np.random.default_rng(1).uniform(-1.0, 1.0, (fluid.sum(), 2))
+grp = np.array(grp, '<i4'); nrm = np.array(nrm, float)
 n = len(typ)
 print('particles', n, 'fluid', (typ == 0).sum(), 'wall', (typ == 2).sum(), 'dummy', (typ == 3).sum(),
       'fluid volume / (W H)', (typ == 0).sum() * dl * dl / (W * H))
