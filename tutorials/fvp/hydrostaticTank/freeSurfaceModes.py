@@ -2,6 +2,7 @@
 """Growth rates of a resting water column with a free surface, one PISO step linearised (2D).
 
   freeSurfaceModes.py [--nx 10] [--ny 20] [--gradient pmin|pmin_corrected] [--source blend|div_proj]
+                      [--seeded-run T]
 
 pminFlutter.py linearises the bulk; this script the whole column: a strip of --nx columns of the
 triangular lattice (periodic along x), --ny fluid rows on a floor of one wall and two dummy rows
@@ -18,9 +19,16 @@ Units dl = g = rho = 1, dt = 0.007 sqrt(dl/g) (1e-4 s at 2 mm). numpy only (/usr
 
 Numbers (docs/validation/hydrostatic.md, "The free-surface mode"), --nx 10, blend: pmin 0.090
 sqrt(g/dl) = 6.3 1/s, pmin_corrected 0.109 = 7.7 1/s, the same at --ny 20 and 40, both in the
-top two rows. Not reconciled: this column shows no growing bulk mode under pmin, where
-pminFlutter.py's periodic patch (analytic hydrostatic pressure) finds the 12.7 1/s flutter and
-the seeded runs grow at every depth.
+top two rows. The Jacobian shows no growing bulk mode under pmin, where pminFlutter.py's
+periodic patch finds the 12.7 1/s flutter and the seeded runs grow at every depth (below).
+
+--seeded-run T: instead of the Jacobian, move every fluid particle of the settled column by a
+seeded random offset of at most 0.01 dl along each axis and run the undamped step for T seconds
+(at dl = 2 mm), printing the rms speed of rows 0, 1, 2, 5, 10 and 15 below the top every 0.05 s.
+It reproduces what fvpFlow does with the seeded periodic column (pmin: the bulk grows at about
+9 1/s; pmin_corrected: the bulk stays, the top rows grow slowly), which the Jacobian about the
+exact settled lattice does not: there p^_i ties between neighbours at the same height, the step
+is not differentiable, and central differences average its branches.
 """
 import argparse
 
@@ -108,6 +116,22 @@ def step(col, xf, uf, args, source):
     return xf + dt * un, un, surface
 
 
+def seededRun(col, xf, args):
+    rows = np.round(xf[:, 1] / col.rowHeight - 0.5).astype(int)
+    depths = [k for k in (0, 1, 2, 5, 10, 15) if k <= rows.max()]
+    x = xf + 0.01 * np.random.default_rng(1).uniform(-1.0, 1.0, xf.shape)
+    u = np.zeros_like(x)
+    stepsPerSecond = 1e4 * 0.007 / args.dt          # dt = 1e-4 s at 2 mm
+    scale = np.sqrt(9.81 * 0.002)                   # sqrt(g dl) at 2 mm, m/s
+    print("t [s] at 2 mm, rms speed [m/s] of the rows " +
+          ", ".join(f"top-{k}" if k else "top" for k in depths) + ":")
+    for s in range(1, int(round(args.seeded_run * stepsPerSecond)) + 1):
+        x, u, _ = step(col, x, u, args, args.source)
+        if s % int(round(0.05 * stepsPerSecond)) == 0:
+            rms = [np.sqrt((u[rows == rows.max() - k] ** 2).sum(1).mean()) * scale for k in depths]
+            print(f"  {s / stepsPerSecond:.2f}  " + "  ".join(f"{v:.1e}" for v in rms), flush=True)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -121,6 +145,8 @@ def main():
     ap.add_argument("--beta", type=float, default=0.97, help="surface test n_i < beta n0")
     ap.add_argument("--dt", type=float, default=0.007, help="time step, sqrt(dl/g)")
     ap.add_argument("--settle", type=int, default=2000, help="damped settling steps")
+    ap.add_argument("--seeded-run", type=float, default=0.0,
+                    help="seed the settled column and run it for this many seconds at 2 mm")
     args = ap.parse_args()
     col = Column(args.nx, args.ny)
     xf, uf = col.x0[col.fluid].copy(), np.zeros((col.fluid.sum(), 2))
@@ -135,6 +161,9 @@ def main():
     nf = len(xf)
     print(f"settled column: {nf} fluid particles, {surface[col.fluid].sum()} on the free "
           f"surface; velocity after one undamped step {drift:.1e} sqrt(g dl)")
+    if args.seeded_run > 0.0:
+        seededRun(col, xf, args)
+        return
     eps = 1e-7
     jac = np.zeros((4 * nf, 4 * nf))
     for k in range(4 * nf):
