@@ -27,8 +27,8 @@ seeded random offset of at most 0.01 dl along each axis and run the undamped ste
 (at dl = 2 mm), printing the rms speed of rows 0, 1, 2, 5, 10 and 15 below the top every 0.05 s.
 It reproduces what fvpFlow does with the seeded periodic column (pmin: the bulk grows at about
 9 1/s; pmin_corrected: the bulk stays, the top rows grow slowly), which the Jacobian about the
-exact settled lattice does not: there p^_i ties between neighbours at the same height, the step
-is not differentiable, and central differences average its branches.
+exact settled lattice does not; likely because p^_i ties there between neighbours at the same
+height, so the step is not differentiable and central differences average its branches.
 """
 import argparse
 
