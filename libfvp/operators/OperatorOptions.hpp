@@ -22,9 +22,9 @@ enum class GradientForm {
     PaperLiteral, ///< `paper_literal`: eq. 12 as printed (inconsistent: dx/dx = 3.586)
     Corrected,    ///< `corrected`: B_i^-1 times the diff sum, diff where B_i is degenerate
     /// `pmin_corrected`: the corrected gradient plus pmin's repulsion (phi_i - phi^_i) (d/n0)
-    /// sum_j (w/rbar) e_ij; pmin where B_i is degenerate. Exact for a linear field on any
-    /// cloud, repulsive like pmin (docs/validation/hydrostatic.md, "The flutter of the pmin
-    /// gradient").
+    /// sum_j (w/rbar) e_ij; pmin where B_i is degenerate. Exact for a linear field on the
+    /// lattice; on any cloud its error is the repulsion alone, as repulsive as pmin's
+    /// (docs/validation/hydrostatic.md, "A seed for the periodic column").
     PminCorrected,
 };
 

@@ -31,18 +31,19 @@ exact settled lattice does not; likely because p^_i ties there between neighbour
 height, so the step is not differentiable and central differences average its branches.
 """
 import argparse
+import os
+import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import latticeStability  # noqa: E402
 
 RE = 3.1                      # r_e / dl
 RADIUS = 1.0 / np.sqrt(np.pi)  # R of the asin kernel, dl
 FLUID, WALL, DUMMY = 0, 2, 3
 GRAVITY = np.array([0.0, -1.0])
-
-
-def weight(r):
-    return np.where(r < RE, np.arcsin(np.minimum(1.0, RADIUS / np.maximum(r, RADIUS)))
-                    - np.arcsin(RADIUS / RE), 0.0)
+weight = latticeStability.weight("fvpAsin", RE)
 
 
 class Column:
@@ -59,10 +60,7 @@ class Column:
         kind = np.array(kind)
         self.fluid = kind == FLUID
         self.inPressure = kind != DUMMY       # the pressure sums: fluid and wall
-        patch = np.array([((i + 0.5 * (j % 2)) * self.a, j * self.rowHeight)
-                          for j in range(-6, 7) for i in range(-6, 7)])
-        r = np.hypot(*(patch - patch[6 * 13 + 6]).T)
-        self.n0 = weight(r[r > 1e-9]).sum()
+        self.n0 = weight(np.linalg.norm(latticeStability.lattice("triangular", RE), axis=1)).sum()
 
     def pairs(self, x):
         d = x[None, :, :] - x[:, None, :]

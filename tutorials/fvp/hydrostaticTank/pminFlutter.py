@@ -31,17 +31,17 @@ alone (docs/validation/hydrostatic.md, "The flutter of the pmin gradient"). nump
 (/usr/bin/python3).
 """
 import argparse
+import os
+import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import latticeStability  # noqa: E402
+
 RE = 3.1
-RADIUS = 1.0 / np.sqrt(np.pi)
 DIM = 2
-
-
-def weight(r):
-    return np.where(r < RE, np.arcsin(np.minimum(1.0, RADIUS / np.maximum(r, RADIUS)))
-                    - np.arcsin(RADIUS / RE), 0.0)
+weight = latticeStability.weight("fvpAsin", RE)
 
 
 def patch(kind, size):
