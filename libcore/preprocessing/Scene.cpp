@@ -10,6 +10,28 @@
 
 namespace fvp {
 
+TriangularLattice::TriangularLattice(double dl, const Vector& o)
+    : side(dl * std::pow(4.0 / 3.0, 0.25)), row(side * std::sqrt(3.0) / 2.0), origin(o) {}
+
+long TriangularLattice::firstRowAbove(double y) const {
+    // The smallest j with y0 + (j + 1/2) h > y.
+    return static_cast<long>(std::floor((y - origin.y()) / row - 0.5)) + 1;
+}
+
+double TriangularLattice::rowY(long j) const {
+    return origin.y() + (static_cast<double>(j) + 0.5) * row;
+}
+
+double TriangularLattice::nodeX(long i, long j) const {
+    const double shift = 0.25 + 0.5 * static_cast<double>(((j % 2) + 2) % 2);
+    return origin.x() + (static_cast<double>(i) + shift) * side;
+}
+
+long TriangularLattice::firstNodeRightOf(double x, long j) const {
+    const double shift = 0.25 + 0.5 * static_cast<double>(((j % 2) + 2) % 2);
+    return static_cast<long>(std::floor((x - origin.x()) / side - shift)) + 1;
+}
+
 bool Box::contains(const Vector& p, double margin) const {
     for (int d = 0; d < dim; ++d)
         if (p[d] < min[d] - margin || p[d] > max[d] + margin)

@@ -38,6 +38,28 @@ struct ParticleSpec {
     std::int32_t origin = -1;       ///< index of the generator that made it (set by particleGen)
 };
 
+/// The lattice the generators place fluid and wall particles on (particleGenDict `lattice`).
+enum class SceneLattice { Square, Triangular };
+
+/// The equilateral triangular lattice of the square lattice's area dl^2 per node (2D): nearest
+/// neighbours a = dl (4/3)^(1/4) apart, rows h = a sqrt(3)/2 apart, nodes
+///     x = x0 + (i + 1/4 + (j mod 2)/2) a,   y = y0 + (j + 1/2) h
+/// for the origin (x0, y0) (particleGenDict `latticeOrigin`): a line y = y0 + k h lies h/2 below
+/// a row, as a floor line lies dl/2 below the square lattice's first row.
+struct TriangularLattice {
+    TriangularLattice(double dl, const Vector& origin);
+    double side;   ///< a, m
+    double row;    ///< h, m
+    Vector origin; ///< (x0, y0), m
+    /// Row index j of the first row above y (y0 + (j + 1/2) h > y).
+    long firstRowAbove(double y) const;
+    double rowY(long j) const;
+    /// x of node i of row j.
+    double nodeX(long i, long j) const;
+    /// Index i of the first node of row j with nodeX > x.
+    long firstNodeRightOf(double x, long j) const;
+};
+
 struct Box {
     Vector min = Vector::Zero();
     Vector max = Vector::Zero();
@@ -48,6 +70,8 @@ struct Scene {
     Box domain;
     double time = 0.0;    ///< time of the initial state
     double spacing = 0.0; ///< particle spacing dl, m (0: not given; needed to make particles)
+    SceneLattice lattice = SceneLattice::Square;
+    Vector latticeOrigin = Vector::Zero(); ///< (x0, y0) of the triangular lattice, m
     std::vector<BodySpec> bodies;
     std::vector<ParticleSpec> particles;
     std::vector<std::string> groups; ///< names of the boundary-particle groups

@@ -90,6 +90,9 @@ std::string CoupledSolver::stepSummary() const {
         const auto& d = coupled_->dem().lastStep();
         s += fmt::format("; DEM {} sub-steps, contacts {} + {} wall, max overlap/D {:.2e}",
                          d.subSteps, d.pairContacts, d.wallContacts, d.maxRelativeOverlap);
+    } else if (coupled_ && coupled_->bodyWallGuardsTotal() > 0) {
+        s += fmt::format("; body wall guard {} (total {})", coupled_->bodyWallGuards(),
+                         coupled_->bodyWallGuardsTotal());
     }
     return s;
 }

@@ -283,6 +283,8 @@ void CoupledSystem::moveBodies(double t, double dt, long stepIndex) {
             bf.position[bi] += dt * bf.velocity[bi];
             bf.angle[bi] += dt * bf.angularVelocity[bi];
         }
+        if (settings_.wallGuard)
+            guardBodies();
         dem_->checkBodies(stepIndex, t + dt); // the DEM's own check runs only in advance()
         dem_->observe(t + dt);                // arrival monitors see the bodies once per fluid step
     }
@@ -293,6 +295,42 @@ void CoupledSystem::moveBodies(double t, double dt, long stepIndex) {
         forces.contactTorque[bi] =
             inertia_[bi] * (bf.angularVelocity[bi] - omegaProjected_[bi]) / dt;
     }
+}
+
+void CoupledSystem::guardBodies() {
+    // [ours] Without DEM only the pressure of the solid particles keeps a body off a wall, and
+    // a body pushed against one (under a stack, or by the surge) can pass through the wall row;
+    // behind it the dummies carry no pressure, so it would leave the tank. As the fluid's wall
+    // guard does for a particle, the body is moved back rigidly until its deepest particle is
+    // dl/2 in front of the row and loses its centre's velocity into the wall; its rotation is
+    // kept. Up to two walls (a corner) per step; bodies in front of every wall row are untouched.
+    const auto& q0 = fluid_->particles().get<Vector>(couplingField::bodyOffset);
+    dem::BodyFields& bf = dem_->fields();
+    const double half = 0.5 * fluid_->constants().spacing;
+    bodyWallGuards_ = 0;
+    for (Label b = 0; b < bodyCount(); ++b) {
+        const std::size_t bi = at(b);
+        bool guarded = false;
+        for (int wall = 0; wall < 2; ++wall) {
+            WallPenetration deepest;
+            for (const Label m : particlesOf(b)) {
+                const std::size_t i = at(m);
+                const WallPenetration w = fluid_->wallPenetration(
+                    i, Vector(bf.position[bi] + rotate(bf.angle[bi], q0[i])));
+                if (w.found && w.depth < deepest.depth)
+                    deepest = w;
+            }
+            if (!deepest.found)
+                break;
+            bf.position[bi] += (half - deepest.depth) * deepest.normal;
+            const double into = (bf.velocity[bi] - deepest.wallVelocity).dot(deepest.normal);
+            if (into < 0.0)
+                bf.velocity[bi] -= into * deepest.normal;
+            guarded = true;
+        }
+        bodyWallGuards_ += guarded ? 1 : 0;
+    }
+    bodyWallGuardsTotal_ += bodyWallGuards_;
 }
 
 void CoupledSystem::placeSolids(double dt) {
@@ -351,7 +389,9 @@ void CoupledSystem::printSetup(std::ostream& os) const {
         os << "    DEM (collisions on), sub-cycled per fluid step:\n";
         dem_->printSetup(os);
     } else {
-        os << "    collisions off: no DEM; bodies move rigidly with the projected velocities\n";
+        os << fmt::format("    collisions off: no DEM; bodies move rigidly with the projected "
+                          "velocities; body wall guard {}\n",
+                          settings_.wallGuard ? "on" : "off");
     }
 }
 

@@ -10,7 +10,8 @@
 //      first start and in every state, so rigidity never drifts).
 //   3. collisions on: DEM sub-cycling (DemSystem::advance, gravity off in the loop) from
 //      r_c^n, theta^n with u_c**, omega** as initial velocities, K = ceil(dt/dt_DEM) re-derived
-//      for every dt; collisions off: r_c += dt u_c**, theta += dt omega** (METHOD §9.4).
+//      for every dt; collisions off: r_c += dt u_c**, theta += dt omega** (METHOD §9.4), and
+//      a body with a particle behind a wall row moved back in front of it (wallGuard, [ours]).
 //   4. solid particles rebuilt rigidly: r_i = r_c + Rot(theta) q_i^0, u_i = u_c + omega x q_i
 //      (or the secant velocity), then FvpSystem::finishStep (fluid collision limiter, CFL).
 //
@@ -70,6 +71,10 @@ public:
     /// max over bodies and particle pairs of | |r_i - r_j| - |q_i^0 - q_j^0| | (m): 0 for a rigid
     /// update on the stored offsets (tests).
     double rigidityError() const;
+    /// Bodies the wall guard moved back in the last step (collisions off, wallGuard).
+    Label bodyWallGuards() const { return bodyWallGuards_; }
+    /// ... summed over the steps this process ran.
+    Label bodyWallGuardsTotal() const { return bodyWallGuardsTotal_; }
     void printSetup(std::ostream& os) const;
 
 private:
@@ -79,6 +84,7 @@ private:
     void setInertias();
     void project(double dt);
     void moveBodies(double t, double dt, long stepIndex);
+    void guardBodies();
     void placeSolids(double dt);
 
     struct BodyForceFields; // the force split, resolved once on the body set
@@ -96,6 +102,7 @@ private:
     std::vector<Vector> q_, u_, uStart_; ///< one body's lever arms and velocities
     std::vector<Vector> centreBefore_, velocityBefore_, velocityProjected_;
     std::vector<double> angleBefore_, omegaBefore_, omegaProjected_;
+    Label bodyWallGuards_ = 0, bodyWallGuardsTotal_ = 0;
 };
 
 } // namespace fvp::coupling

@@ -15,6 +15,12 @@ ParameterSchema CouplingSettings::schema() {
         .doc("on: DEM contacts between bodies and with the walls, sub-cycled K = ceil(dt_FVP / "
              "dt_DEM) times per fluid step (METHOD §10.7); off: no DEM, bodies meet only through "
              "the FVP pressure (the paper's runs without DEM)");
+    s.boolean("wallGuard")
+        .defaultValue(true)
+        .doc("[ours] collisions off only: a body with a solid particle behind a wall row's face "
+             "line is moved back rigidly, that particle dl/2 in front of the row, and loses its "
+             "velocity into the wall (the FVP pressure alone lets a body pushed against a wall "
+             "pass through it); a body in front of every wall row is never touched");
     auto pms = std::make_shared<ParameterSchema>("pms");
     pms->word("inertia")
         .options(inertiaModelNames())
@@ -38,6 +44,7 @@ ParameterSchema CouplingSettings::schema() {
 CouplingSettings CouplingSettings::fromValues(ParameterValues values) {
     CouplingSettings s;
     s.collisions = values.word("collisions") == "on";
+    s.wallGuard = values.boolean("wallGuard");
     const auto& pms = values.dict("pms");
     s.inertia = parseInertiaModel(pms.word("inertia"));
     s.omega = parseOmegaForm(pms.word("omega"));

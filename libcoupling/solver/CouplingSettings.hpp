@@ -5,6 +5,8 @@
 //     collisions: on              # on: DEM contacts, sub-cycled K = ceil(dt_FVP/dt_DEM) times per
 //                                 #     fluid step; off: the paper's runs "without DEM" (bodies
 //                                 #     meet only through the FVP pressure of their particles)
+//     wallGuard: true             # [ours] collisions off: a body whose particle went behind a
+//                                 #     wall row is moved back rigidly (dl/2 in front of it)
 //     pms:
 //       inertia: particles        # particles | particlesCell | disc              (METHOD §9.3)
 //       omega: direct             # direct | incremental (eq. 34)                  (METHOD §9.2)
@@ -24,6 +26,7 @@ namespace fvp::coupling {
 
 struct CouplingSettings {
     bool collisions = true;
+    bool wallGuard = true; ///< collisions off: bodies put back in front of the wall rows
     InertiaModel inertia = InertiaModel::Particles;
     OmegaForm omega = OmegaForm::Direct;
     bool secantVelocity = false;

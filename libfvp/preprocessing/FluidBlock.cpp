@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -70,7 +71,35 @@ double FluidBlock::surfaceElevation(double x) const {
            amplitude_ * std::cos(2.0 * std::numbers::pi * (x - min_.x()) / wavelength_ + phase_);
 }
 
+void FluidBlock::generateTriangular(Scene& scene) const {
+    const TriangularLattice lattice(spacing(scene), scene.latticeOrigin);
+    const double top = hasSurface_ ? max_.y() + amplitude_ : max_.y();
+    const long j0 = lattice.firstRowAbove(min_.y());
+    const long j1 = lattice.firstRowAbove(top);
+    const double columns = std::ceil((max_.x() - min_.x()) / lattice.side) + 1.0;
+    checkParticleCount(columns * static_cast<double>(std::max(j1 - j0, 0L)), "max");
+    for (long j = j0; j < j1; ++j) {
+        const double y = lattice.rowY(j);
+        for (long i = lattice.firstNodeRightOf(min_.x(), j);; ++i) {
+            const double x = lattice.nodeX(i, j);
+            if (!(x < max_.x()))
+                break;
+            if (!(y < surfaceElevation(x)))
+                continue;
+            ParticleSpec p;
+            p.position = Vector(x, y);
+            p.velocity = velocity_;
+            p.type = static_cast<std::int32_t>(ParticleType::Fluid);
+            scene.particles.push_back(p);
+        }
+    }
+}
+
 void FluidBlock::generate(Scene& scene) const {
+    if (scene.lattice == SceneLattice::Triangular) {
+        generateTriangular(scene);
+        return;
+    }
     const double dl = spacing(scene);
     const long nx = wholeCells(min_.x(), max_.x(), dl, "max", "min.x", "max.x");
     const long ny = wholeCells(min_.y(), max_.y(), dl, "max", "min.y", "max.y");

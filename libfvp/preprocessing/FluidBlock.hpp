@@ -31,6 +31,12 @@
 // of the same min/max the box's edges are the physical walls (the tank's wall layer lies dl/2
 // outside them).
 //
+// With `lattice: triangular` (particleGenDict, top level; 2D) the particles are instead the nodes
+// of the triangular lattice of area dl^2 per node (libcore/preprocessing/Scene.hpp,
+// TriangularLattice, anchored at `latticeOrigin`) strictly inside the box and below the top:
+// min.x < x < max.x, min.y < y < y_top(x); the box need not be whole cells (its volume is N dl^2
+// to O(dl) per edge). Rows from the lowest, x ascending.
+//
 // Example: the first sloshing mode of a tank of length L = max.x - min.x has lambda = 2 L,
 // phase 0: a crest at the left wall, a trough at the right one (tutorials/fvp/standingWave).
 //
@@ -56,6 +62,7 @@ public:
     double surfaceElevation(double x) const;
 
 private:
+    void generateTriangular(Scene& scene) const;
     Vector min_, max_, velocity_;
     bool hasSurface_ = false;
     double amplitude_ = 0.0;  ///< A, m

@@ -44,6 +44,8 @@ void writeInitialParticles(const Scene& scene, StateWriter& state) {
     const double hi[] = {scene.domain.max.x(), scene.domain.max.y()};
     state.put(initialParticles::domainMinKey, std::span<const double>(lo));
     state.put(initialParticles::domainMaxKey, std::span<const double>(hi));
+    state.put(initialParticles::latticeKey,
+              std::string(scene.lattice == SceneLattice::Triangular ? "triangular" : "square"));
 }
 
 } // namespace fvp

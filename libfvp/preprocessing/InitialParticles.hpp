@@ -15,6 +15,9 @@
 //                                         empty when there are none
 //   particles.domain.min/max   Reals   m  particleGenDict's domain: fluid leaving it stops
 //                                         the run, boundary particles leaving it are removed
+//   particles.lattice          String     "square" or "triangular" (particleGenDict
+//                                         `lattice`): the solver refuses a kernel whose n0 is
+//                                         that of the other lattice
 // Particles are stored in the order the generators made them.
 #pragma once
 
@@ -30,6 +33,7 @@ inline constexpr const char* spacingKey = "particles.spacing";
 inline constexpr const char* groupsKey = "particles.groups";
 inline constexpr const char* domainMinKey = "particles.domain.min";
 inline constexpr const char* domainMaxKey = "particles.domain.max";
+inline constexpr const char* latticeKey = "particles.lattice";
 } // namespace initialParticles
 
 /// The particle set of the scene's particles with the fields listed above.

@@ -2,6 +2,8 @@
 
 #include "libfvp/particles/ParticleType.hpp"
 
+#include <fmt/format.h>
+
 namespace fvp {
 
 ParameterSchema Plate::schema() {
@@ -28,6 +30,13 @@ Plate::Plate(const ModelChoice& choice, const SceneGenerator::Context&)
 
 void Plate::generate(Scene& scene) const {
     const double dl = spacing(scene);
+    if (scene.lattice == SceneLattice::Triangular)
+        throw error("x",
+                    fmt::format("plate '{}': plates are made on the square lattice only, and the "
+                                "scene's lattice is triangular",
+                                name()),
+                    "use lattice: square in particleGenDict for a scene with a plate (the "
+                    "triangular lattice serves fluid blocks and tanks)");
     const long ny = wholeCells(bottom_, top_, dl, "top", "bottom", "top");
     const long layers = wallLayers_ + dummyLayers_;
     const std::int32_t group = addGroup(scene, name());

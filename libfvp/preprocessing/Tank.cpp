@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 namespace fvp {
@@ -43,7 +44,103 @@ Tank::Tank(const ModelChoice& choice, const SceneGenerator::Context&)
     top_ = seen.count("top") != 0;
 }
 
+void Tank::checkRowLine(const TriangularLattice& lattice, double line, const std::string& key,
+                        const char* what) const {
+    const double k = (line - lattice.origin.y()) / lattice.row;
+    if (std::abs(k - std::round(k)) <= 1e-6)
+        return;
+    const double below = lattice.origin.y() + std::floor(k) * lattice.row;
+    throw error(key,
+                fmt::format("tank '{}': the {} line y = {:g} m is not halfway between two rows "
+                            "of the triangular lattice (rows h = {:.9g} m apart, lines at y0 + k h "
+                            "with latticeOrigin y0 = {:g} m)",
+                            name(), what, line, lattice.row, lattice.origin.y()),
+                fmt::format("use y = {:.9g} or {:.9g} m, or set latticeOrigin: [x0, {:g}] in "
+                            "particleGenDict (with the floor on the origin's line)",
+                            below, below + lattice.row, line));
+}
+
+void Tank::generateTriangular(Scene& scene) const {
+    const TriangularLattice lattice(spacing(scene), scene.latticeOrigin);
+    if (floor_)
+        checkRowLine(lattice, min_.y(), "min", "floor");
+    if (top_)
+        checkRowLine(lattice, max_.y(), "max", "top");
+    const long layers = wallLayers_ + dummyLayers_;
+    const double a = lattice.side, h = lattice.row;
+    checkParticleCount(2.0 * static_cast<double>(layers + 2) *
+                           ((max_.x() - min_.x()) / a + (max_.y() - min_.y()) / h + 4.0 * layers),
+                       "max");
+    // Layer beyond the side walls (m) and below the floor / above the top (k); -1: not beyond.
+    auto sideLayer = [&](double x) {
+        if (x <= min_.x())
+            return static_cast<long>(std::floor((min_.x() - x) / a));
+        if (x >= max_.x())
+            return static_cast<long>(std::floor((x - max_.x()) / a));
+        return -1L;
+    };
+    auto sideExists = [&](double x) { return x <= min_.x() ? left_ : right_; };
+    auto endLayer = [&](double y) {
+        if (y <= min_.y())
+            return static_cast<long>(std::floor((min_.y() - y) / h));
+        if (y >= max_.y())
+            return static_cast<long>(std::floor((y - max_.y()) / h));
+        return -1L;
+    };
+    enum class Part { None, Floor, Left, Right, Top };
+    auto partOf = [&](double x, double y) {
+        const long m = sideLayer(x), k = endLayer(y);
+        if (m >= layers || k >= layers || (m < 0 && k < 0))
+            return Part::None;
+        if (k >= 0) {
+            const bool exists = y <= min_.y() ? floor_ : top_;
+            if (!exists || (m >= 0 && !sideExists(x)))
+                return Part::None;
+            return y <= min_.y() ? Part::Floor : Part::Top;
+        }
+        if (!sideExists(x))
+            return Part::None;
+        return x <= min_.x() ? Part::Left : Part::Right;
+    };
+    const long j0 = lattice.firstRowAbove(min_.y() - static_cast<double>(layers + 1) * h);
+    const long j1 = lattice.firstRowAbove(max_.y() + static_cast<double>(layers + 1) * h);
+    const double xFrom = min_.x() - static_cast<double>(layers + 1) * a;
+    const double xTo = max_.x() + static_cast<double>(layers + 1) * a;
+    auto addPart = [&](Part part, std::int32_t group) {
+        for (long j = j0; j < j1; ++j) {
+            const double y = lattice.rowY(j);
+            for (long i = lattice.firstNodeRightOf(xFrom, j); lattice.nodeX(i, j) < xTo; ++i) {
+                const double x = lattice.nodeX(i, j);
+                if (partOf(x, y) != part)
+                    continue;
+                ParticleSpec p;
+                p.position = Vector(x, y);
+                const long ring = std::max(sideLayer(x), endLayer(y));
+                p.type = static_cast<std::int32_t>(ring < wallLayers_ ? ParticleType::Wall
+                                                                      : ParticleType::Dummy);
+                p.group = group;
+                const Vector inward((x <= min_.x() ? 1.0 : 0.0) - (x >= max_.x() ? 1.0 : 0.0),
+                                    (y <= min_.y() ? 1.0 : 0.0) - (y >= max_.y() ? 1.0 : 0.0));
+                p.normal = inward.normalized();
+                scene.particles.push_back(p);
+            }
+        }
+    };
+    if (floor_)
+        addPart(Part::Floor, addGroup(scene, name() + ".floor"));
+    if (left_)
+        addPart(Part::Left, addGroup(scene, name() + ".left"));
+    if (right_)
+        addPart(Part::Right, addGroup(scene, name() + ".right"));
+    if (top_)
+        addPart(Part::Top, addGroup(scene, name() + ".top"));
+}
+
 void Tank::generate(Scene& scene) const {
+    if (scene.lattice == SceneLattice::Triangular) {
+        generateTriangular(scene);
+        return;
+    }
     const double dl = spacing(scene);
     const long nx = wholeCells(min_.x(), max_.x(), dl, "max", "min.x", "max.x");
     const long ny = wholeCells(min_.y(), max_.y(), dl, "max", "min.y", "max.y");

@@ -28,6 +28,16 @@
 // layer turns the corner as a ring of wall type and the dummy layers as rings of dummy type.
 // Counts: floor L (nx + L [left] + L [right]), each side wall L ny, top like the floor.
 //
+// With `lattice: triangular` (particleGenDict, top level; 2D): the nodes of the triangular
+// lattice (libcore/preprocessing/Scene.hpp, TriangularLattice: side a, rows h = a sqrt(3)/2)
+// outside the box, in layer k = floor(distance outside the line / a) beyond a side wall (x <=
+// min.x or x >= max.x: the side walls zig-zag with the rows) and k = floor(distance / h) below
+// the floor (y <= min.y) or above the top (y >= max.y), ring max(m, k) at the corners, the same
+// types, groups and normals as above. The fluidBlock of the same lattice fills the nodes
+// strictly inside, so the two mesh for any box. The floor (top) line must lie halfway between
+// two rows, y0 + k h (InputError at `min` or `max` otherwise, with the nearest such lines):
+// then the first row of water is h/2 above the floor, as dl/2 on the square lattice.
+//
 // Groups (Scene::groups, for the force on each wall): "<instance>.floor", "<instance>.left",
 // "<instance>.right", "<instance>.top" (those that exist, in this order).
 //
@@ -50,6 +60,10 @@ public:
     void generate(Scene& scene) const override;
 
 private:
+    void generateTriangular(Scene& scene) const;
+    /// InputError unless the line y = `line` (entry `key`) lies halfway between two rows.
+    void checkRowLine(const TriangularLattice& lattice, double line, const std::string& key,
+                      const char* what) const;
     Vector min_, max_;
     long wallLayers_, dummyLayers_;
     bool floor_ = false, left_ = false, right_ = false, top_ = false;

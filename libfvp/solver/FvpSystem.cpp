@@ -151,6 +151,8 @@ FluidState readFluidState(const StateReader& state) {
     s.spacing = state.getReal("particles.spacing");
     if (state.has("particles.groups"))
         s.groups = splitLines(state.getString("particles.groups"));
+    if (state.has("particles.lattice"))
+        s.lattice = state.getString("particles.lattice");
     if (state.has("particles.domain.min") && state.has("particles.domain.max")) {
         const auto lo = state.getReals("particles.domain.min");
         const auto hi = state.getReals("particles.domain.max");
@@ -166,7 +168,8 @@ FluidState readFluidState(const StateReader& state) {
 FvpSystem::FvpSystem(FvpSettings settings, FluidState fluid, double maxDeltaT, Timers* timers)
     : settings_(std::move(settings)), particles_(std::move(fluid.particles)),
       groups_(std::move(fluid.groups)), groupsEntry_(join(groups_, "\n")),
-      f_(std::make_unique<Fields>(Fields::add(particles_))), maxDeltaT_(maxDeltaT), timers_(timers),
+      lattice_(std::move(fluid.lattice)), f_(std::make_unique<Fields>(Fields::add(particles_))),
+      maxDeltaT_(maxDeltaT), timers_(timers),
       controller_(settings_.courant, settings_.recoverySteps, maxDeltaT) {
     // Outside a nanometre to a kilometre the kernel's lattice sums under- or overflow, and no
     // case is at such scales: a corrupted state, not a case (found by fuzzStateReader).
@@ -177,6 +180,17 @@ FvpSystem::FvpSystem(FvpSettings settings, FluidState fluid, double maxDeltaT, T
                         fluid.spacing, minSpacing, maxSpacing),
             "particles.spacing", "regenerate the case with particleGen");
     kernel_ = KernelFactory::instance().create(settings_.kernel, fluid.spacing);
+    // n0 is the kernel's sum over its lattice: on the other lattice every particle would be
+    // "compressed" or "expanded" by a few per cent from the first step.
+    if (!lattice_.empty() && (lattice_ == "triangular") != kernel_->triangularLattice())
+        throw settings_.schemes.error(
+            "kernel",
+            fmt::format("the initial particles are on the {} lattice (particleGenDict lattice), "
+                        "the kernel's n0 is that of the {} one",
+                        lattice_, kernel_->triangularLattice() ? "triangular" : "square"),
+            fmt::format("give the kernel lattice: {} in system/fvpSchemes.yaml (kernel: {{ type: "
+                        "..., <type>: {{ lattice: {} }} }}), or regenerate the particles",
+                        lattice_, lattice_));
     if (settings_.hasSurfaceKernel) {
         surfaceKernel_ = KernelFactory::instance().create(settings_.surfaceKernel, fluid.spacing);
         if (surfaceKernel_->cutoff() > kernel_->cutoff())
@@ -309,6 +323,8 @@ void FvpSystem::writeState(StateWriter& state) const {
     state.putParticles(prefix, particles_);
     state.put("particles.spacing", constants_.spacing);
     state.put("particles.groups", groupsEntry_);
+    if (!lattice_.empty())
+        state.put("particles.lattice", lattice_);
     if (hasDomain_) {
         const double lo[] = {domainMin_.x(), domainMin_.y()};
         const double hi[] = {domainMax_.x(), domainMax_.y()};
@@ -954,19 +970,39 @@ void FvpSystem::collide() {
         });
 }
 
-void FvpSystem::guardWalls() {
-    // [ours] A fluid particle just behind the face line of a wall or plate particle,
-    // -dl < (x_i - x_j).n_j < 0 with n_j the face normal into the fluid (a step moves less
-    // than dl/2, so a crossing is caught there; fluid on the far side of a plate lies beyond its
-    // dummy layers, d <= -2.5 dl, and is left alone), has gone through the wall row (squeezed
-    // between a body and the wall, or too fast for one step); behind the row the dummies carry
-    // no pressure, so nothing would bring it back and it would leave the tank. It is put back
-    // dl/2 in front of the deepest such wall particle and loses its velocity into the wall
-    // (relative to the wall's). A particle in front of every wall row is never touched, so runs
-    // without penetration are unchanged. Uses the step's neighbour list and normals.
-    const std::size_t n = at(particles_.size());
+WallPenetration FvpSystem::wallPenetration(std::size_t i, const Vector& x) const {
+    // A step moves a particle less than dl/2, so a crossing of a wall row is caught within dl
+    // behind its face line; what lies beyond the dummy layers of a plate (d <= -2.5 dl) is on
+    // the plate's far side and is not a crossing.
     const auto offsets = neighbours().offsets();
     const auto idx = neighbours().indices();
+    WallPenetration deepest;
+    for (Label q = offsets[i]; q < offsets[i + 1]; ++q) {
+        const std::size_t j = at(idx[at(q)]);
+        if (f_->type[j] == static_cast<std::int32_t>(ParticleType::Inactive) ||
+            !enters(Sum::Pressure, f_->type[j]) || moves(static_cast<Label>(j)) ||
+            normal_[j].squaredNorm() == 0.0)
+            continue;
+        const double d = box_.minimumImage(x - f_->position[j]).dot(normal_[j]);
+        if (d < deepest.depth && d > -constants_.spacing) {
+            deepest.depth = d;
+            deepest.normal = normal_[j];
+            deepest.wallVelocity = f_->velocity[j];
+            deepest.found = true;
+        }
+    }
+    return deepest;
+}
+
+void FvpSystem::guardWalls() {
+    // [ours] A fluid particle behind the face line of a wall or plate particle has gone through
+    // the wall row (squeezed between a body and the wall, or too fast for one step); behind the
+    // row the dummies carry no pressure, so nothing would bring it back and it would leave the
+    // tank. It is put back dl/2 in front of the deepest such wall particle and loses its
+    // velocity into the wall (relative to the wall's). A particle in front of every wall row is
+    // never touched, so runs without penetration are unchanged. Uses the step's neighbour list
+    // and normals.
+    const std::size_t n = at(particles_.size());
     const std::int32_t fluid = static_cast<std::int32_t>(ParticleType::Fluid);
     const double half = 0.5 * constants_.spacing;
     // A fluid particle writes only itself and reads only walls and plates, which do not move
@@ -975,28 +1011,13 @@ void FvpSystem::guardWalls() {
         parallelSum<Label>(n, useThreads(static_cast<long>(n)), [&](std::size_t i) {
             if (f_->type[i] != fluid)
                 return Label(0);
-            double deepest = 0.0;
-            std::size_t wall = n;
-            for (Label q = offsets[i]; q < offsets[i + 1]; ++q) {
-                const std::size_t j = at(idx[at(q)]);
-                if (f_->type[j] == static_cast<std::int32_t>(ParticleType::Inactive) ||
-                    !enters(Sum::Pressure, f_->type[j]) || moves(static_cast<Label>(j)) ||
-                    normal_[j].squaredNorm() == 0.0)
-                    continue;
-                const double d =
-                    box_.minimumImage(f_->position[i] - f_->position[j]).dot(normal_[j]);
-                if (d < deepest && d > -constants_.spacing) {
-                    deepest = d;
-                    wall = j;
-                }
-            }
-            if (wall == n)
+            const WallPenetration w = wallPenetration(i, f_->position[i]);
+            if (!w.found)
                 return Label(0);
-            const Vector& nf = normal_[wall];
-            f_->position[i] = box_.wrap(f_->position[i] + (half - deepest) * nf);
-            const double into = (f_->velocity[i] - f_->velocity[wall]).dot(nf);
+            f_->position[i] = box_.wrap(f_->position[i] + (half - w.depth) * w.normal);
+            const double into = (f_->velocity[i] - w.wallVelocity).dot(w.normal);
             if (into < 0.0)
-                f_->velocity[i] -= into * nf;
+                f_->velocity[i] -= into * w.normal;
             return Label(1);
         });
 }

@@ -100,6 +100,14 @@ struct FvpStepReport {
     Vector maxSpeedAt = Vector::Zero(); ///< where, m
 };
 
+/// Where a position lies behind a wall row (FvpSystem::wallPenetration).
+struct WallPenetration {
+    bool found = false;                   ///< behind the face line of some wall particle
+    double depth = 0.0;                   ///< d = (x - x_j).n_j of the deepest one, in (-dl, 0)
+    Vector normal = Vector::Zero();       ///< its face normal n_j, into the fluid
+    Vector wallVelocity = Vector::Zero(); ///< its velocity, m/s
+};
+
 /// The fluid's initial state as read from a state file.
 struct FluidState {
     ParticleSet particles;
@@ -107,6 +115,7 @@ struct FluidState {
     std::vector<std::string> groups;
     bool hasDomain = false;
     Vector domainMin = Vector::Zero(), domainMax = Vector::Zero();
+    std::string lattice; ///< "square", "triangular", or "" (a state without the entry)
 };
 
 /// Read "particles@..." (the layout of libfvp/preprocessing/InitialParticles.hpp).
@@ -145,6 +154,11 @@ public:
     /// and the velocities u^n at its start (m/s), per particle (for the body force split).
     std::span<const Vector> pressureAcceleration() const { return accel_; }
     std::span<const Vector> startVelocities() const { return uStart_; }
+    /// Whether x, a position of particle i, is behind the face line of a fixed wall or plate
+    /// particle j of i's neighbour list: d = (x - x_j).n_j in (-dl, 0), the deepest such j
+    /// (the wall guards of the fluid and, without DEM, of the bodies). Valid from the FVP stage
+    /// of a step to its end (the step's neighbour list and face normals).
+    WallPenetration wallPenetration(std::size_t i, const Vector& x) const;
 
     const ParticleSet& particles() const { return particles_; }
     const FvpSettings& settings() const { return settings_; }
@@ -212,6 +226,7 @@ private:
     ParticleSet particles_;
     std::vector<std::string> groups_;
     std::string groupsEntry_; ///< groups_ joined by '\n', the state entry (built once)
+    std::string lattice_;     ///< particles.lattice of the state ("" when it had none)
     std::unique_ptr<Fields> f_;
     std::unique_ptr<Kernel> kernel_;
     std::unique_ptr<Kernel> surfaceKernel_;

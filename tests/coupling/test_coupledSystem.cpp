@@ -252,6 +252,85 @@ TEST(CoupledSystem, CollisionsOffRunsNoDem) {
     EXPECT_LT(s->rigidityError(), 1e-16);
 }
 
+/// The scene of initialState() with the body moved down rigidly until its lowest particle is
+/// `below` under the floor's first wall row, moving down at 0.5 m/s; the fluid it then
+/// overlaps is removed. Returns the state and the row's height.
+std::pair<StateReader, double> bodyThroughTheFloor(double below) {
+    Scene scene = makeScene(sceneYaml(1000.0, 0.025));
+    const auto solid = static_cast<std::int32_t>(ParticleType::Solid);
+    const auto wall = static_cast<std::int32_t>(ParticleType::Wall);
+    double row = -1.0, lowest = 1.0;
+    for (const auto& p : scene.particles) {
+        if (p.type == wall && p.position.y() < 0.0 && std::abs(p.position.x() - 0.03) < 0.02)
+            row = std::max(row, p.position.y());
+        if (p.type == solid)
+            lowest = std::min(lowest, p.position.y());
+    }
+    const Vector shift(0.0, row - below - lowest);
+    const Vector down(0.0, -0.5);
+    scene.bodies[0].position += shift;
+    scene.bodies[0].velocity = down;
+    for (auto& p : scene.particles)
+        if (p.type == solid) {
+            p.position += shift;
+            p.velocity = down;
+        }
+    std::erase_if(scene.particles, [&](const ParticleSpec& f) {
+        if (f.type != static_cast<std::int32_t>(ParticleType::Fluid))
+            return false;
+        for (const auto& p : scene.particles)
+            if (p.type == solid && (p.position - f.position).norm() < 0.75 * dl)
+                return true;
+        return false;
+    });
+    return {roundTrip(
+                [&](StateWriter& w) {
+                    writeInitialParticles(scene, w);
+                    dem::writeInitialBodies(scene.bodies, w);
+                },
+                "through"),
+            row};
+}
+
+double lowestSolid(const CoupledSystem& s) {
+    const auto& x = s.fluid().particles().get<Vector>(field::position);
+    double lowest = 1.0;
+    for (const Label i : s.particlesOf(0))
+        lowest = std::min(lowest, x[static_cast<std::size_t>(i)].y());
+    return lowest;
+}
+
+TEST(CoupledSystem, WithoutDemTheWallGuardPutsABodyBackInFrontOfTheWallRow) {
+    // The lowest particle 0.3 dl behind the floor's row, falling: the guard moves the body up
+    // until that particle is dl/2 in front of the row and stops its fall; without the guard
+    // (and without DEM) nothing brings it back.
+    const auto [state, row] = bodyThroughTheFloor(0.3 * dl);
+    auto guarded = makeSystem(state, 2700.0, "collisions: off\n");
+    run(*guarded, 0.0, 1, 1);
+    EXPECT_NEAR(lowestSolid(*guarded) - row, 0.5 * dl, 1e-12);
+    EXPECT_GE(guarded->dem().fields().velocity[0].y(), 0.0);
+    EXPECT_EQ(guarded->bodyWallGuards(), 1);
+    EXPECT_LT(guarded->rigidityError(), 1e-16);
+
+    auto unguarded = makeSystem(state, 2700.0, "collisions: off\nwallGuard: false\n");
+    run(*unguarded, 0.0, 1, 1);
+    EXPECT_LT(lowestSolid(*unguarded), row);
+    EXPECT_EQ(unguarded->bodyWallGuards(), 0);
+}
+
+TEST(CoupledSystem, TheBodyWallGuardLeavesABodyInFrontOfTheWallsAlone) {
+    // Lowest particle 0.4 dl in front of the row (resting as the pressure holds it without DEM):
+    // the guarded and the unguarded runs are bitwise the same.
+    const auto [state, row] = bodyThroughTheFloor(-0.4 * dl);
+    auto guarded = makeSystem(state, 2700.0, "collisions: off\n");
+    auto unguarded = makeSystem(state, 2700.0, "collisions: off\nwallGuard: false\n");
+    run(*guarded, 0.0, 1, 3);
+    run(*unguarded, 0.0, 1, 3);
+    EXPECT_GT(lowestSolid(*guarded), row);
+    EXPECT_EQ(guarded->bodyWallGuardsTotal(), 0);
+    expectSame(*guarded, *unguarded, "guard on vs off");
+}
+
 TEST(CoupledSystem, ADemMassThatIsNotTheParticlesMassIsRefused) {
     const StateReader state = initialState();
     Inputs in = inputs(2700.0, "{}", "disc");

@@ -13,6 +13,8 @@
 #include "libfvp/preprocessing/InitialParticles.hpp"
 #include "libfvp/registerFvpModels.hpp"
 
+#include "FvpTestSupport.hpp"
+
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -180,6 +182,120 @@ TEST(FvpGenerators, TankLayersAreCellCentredWithFilledCorners) {
     EXPECT_EQ(f[right].type, code(ParticleType::Wall));
     // A lattice: no pair closer than dl.
     EXPECT_EQ(firstParticleOverlap(s.particles, 0.999 * dl).first, -1);
+}
+
+/// `generate` on the triangular lattice of origin (0, 0).
+Scene generateTriangular(const std::string& yaml, double spacing) {
+    registerFvpModels();
+    ParameterSchema s("test");
+    s.modelMap("generators", "particleGenerator");
+    const ParameterValues p = s.read(Dictionary::fromString(yaml, "particleGenDict.yaml"));
+    Scene scene;
+    scene.spacing = spacing;
+    scene.lattice = SceneLattice::Triangular;
+    for (const auto& choice : p.models("generators")) {
+        const SceneGenerator::Context ctx{scene};
+        SceneGenerator::Factory::instance().create(choice, ctx)->generate(scene);
+    }
+    return scene;
+}
+
+TEST(FvpGenerators, TriangularWaterAndTankMeshAndCompleteEveryStencil) {
+    // The hydrostatic tank of docs/validation/hydrostatic.md on the triangular lattice (what
+    // tutorials/fvp/hydrostaticTank/triangularTank.py built by hand): water 0.06 x 0.12 m, walls
+    // to 0.15 m, dl = 2 mm.
+    const double d = 2.0e-3;
+    const Scene s = generateTriangular(
+        "generators:\n"
+        "  water: { type: fluidBlock, fluidBlock: { min: [0, 0], max: [0.06, 0.12] } }\n"
+        "  tank: { type: tank, tank: { min: [0, 0], max: [0.06, 0.15] } }\n",
+        d);
+    const TriangularLattice lattice(d, Vector::Zero());
+    EXPECT_NEAR(lattice.side * lattice.row, d * d, 1e-18); // area dl^2 per node
+    std::vector<Vector> fluid, all;
+    std::map<std::int32_t, std::size_t> perType;
+    double lowestFluid = 1.0;
+    for (const auto& p : s.particles) {
+        all.push_back(p.position);
+        ++perType[p.type];
+        if (p.type == code(ParticleType::Fluid)) {
+            fluid.push_back(p.position);
+            lowestFluid = std::min(lowestFluid, p.position.y());
+            EXPECT_TRUE(p.position.x() > 0.0 && p.position.x() < 0.06 && p.position.y() > 0.0 &&
+                        p.position.y() < 0.12)
+                << p.position.transpose();
+        } else {
+            EXPECT_FALSE(p.position.x() > 0.0 && p.position.x() < 0.06 && p.position.y() > 0.0)
+                << "boundary inside the tank at " << p.position.transpose();
+            EXPECT_NEAR(p.normal.norm(), 1.0, 1e-12);
+        }
+    }
+    EXPECT_NEAR(lowestFluid, 0.5 * lattice.row, 1e-15); // h/2 above the floor line
+    // N dl^2 is the water's area to within a row and a column of nodes.
+    EXPECT_NEAR(static_cast<double>(fluid.size()) * d * d, 0.06 * 0.12, (0.06 + 0.12) * d);
+    EXPECT_EQ(perType.size(), 3u); // fluid, wall, dummy
+    // One lattice: no pair closer than its side a.
+    EXPECT_EQ(firstParticleOverlap(s.particles, 0.999 * lattice.side).first, -1);
+    // Every fluid particle more than r_e below the surface has the triangular lattice's n0:
+    // the wall and dummy layers complete its stencil at the floor and in the zig-zag walls.
+    const auto kernel = test::makeKernel("fvpAsin", 3.1, d, "triangular");
+    std::size_t checked = 0, atWalls = 0;
+    for (const Vector& x : fluid) {
+        if (x.y() > 0.12 - kernel->cutoff() - lattice.row)
+            continue;
+        double n = 0.0;
+        for (const Vector& y : all)
+            if (&y != &x && (y - x).norm() > 0.0)
+                n += kernel->weight((y - x).norm());
+        EXPECT_NEAR(n, kernel->n0(), 1e-9 * kernel->n0()) << "at " << x.transpose();
+        ++checked;
+        if (x.x() < kernel->cutoff() || x.x() > 0.06 - kernel->cutoff() || x.y() < kernel->cutoff())
+            ++atWalls;
+    }
+    EXPECT_GT(checked, 1000u);
+    EXPECT_GT(atWalls, 300u);
+    // Corner rings: the wall layer turns the corner (ring 0), the dummies beyond.
+    for (const auto& p : s.particles) {
+        if (p.type == code(ParticleType::Fluid))
+            continue;
+        const double mx = p.position.x() <= 0.0    ? -p.position.x() / lattice.side
+                          : p.position.x() >= 0.06 ? (p.position.x() - 0.06) / lattice.side
+                                                   : -1.0;
+        const double ky = p.position.y() <= 0.0 ? -p.position.y() / lattice.row : -1.0;
+        const double ring = std::max(std::floor(mx), std::floor(ky));
+        EXPECT_LT(ring, 3.0);
+        EXPECT_EQ(p.type, code(ring < 1.0 ? ParticleType::Wall : ParticleType::Dummy))
+            << p.position.transpose();
+        EXPECT_EQ(p.group, ky >= 0.0 ? 0 : (p.position.x() <= 0.0 ? 1 : 2));
+    }
+}
+
+TEST(FvpGenerators, TriangularLatticeRefusesAFloorOffTheRowLinesAndPlates) {
+    const double d = 2.0e-3;
+    const auto message = [&](const std::string& yaml) {
+        try {
+            generateTriangular(yaml, d);
+        } catch (const InputError& e) {
+            return std::string(e.what()) + "\nfix: " + e.hint();
+        }
+        return std::string();
+    };
+    const std::string off =
+        message("generators:\n  tank: { type: tank, tank: { min: [0, 0.001], max: [0.06, 0.15] } "
+                "}\n");
+    EXPECT_NE(off.find("not halfway between two rows"), std::string::npos) << off;
+    EXPECT_NE(off.find("latticeOrigin"), std::string::npos) << off;
+    // The top line of a closed tank is checked too; an open tank's is not.
+    EXPECT_NE(message("generators:\n  tank: { type: tank, tank: { min: [0, 0], max: [0.06, 0.15], "
+                      "walls: [floor, left, right, top] } }\n")
+                  .find("the top line"),
+              std::string::npos);
+    EXPECT_EQ(message("generators:\n  tank: { type: tank, tank: { min: [0, 0], max: [0.06, 0.15] "
+                      "} }\n"),
+              "");
+    const std::string plate = message(
+        "generators:\n  plate: { type: plate, plate: { x: 0.06, bottom: 0, top: 0.14 } }\n");
+    EXPECT_NE(plate.find("square lattice only"), std::string::npos) << plate;
 }
 
 TEST(FvpGenerators, TankWithTopAndTwoWallLayers) {

@@ -694,13 +694,46 @@ TEST(FvpSystem, RestartContinuesBitwiseIdentically) {
     expectBitwiseEqual(straight, Snapshot::of(first, t1), "written vs straight run");
 }
 
+/// The tiny fluid with its state's particles.lattice entry set to `lattice` ("": none).
+FluidState tinyFluidOn(const std::string& lattice) {
+    FluidState f = tinyFluid();
+    f.lattice = lattice;
+    return f;
+}
+
+TEST(FvpSystem, ParticlesOnAnotherLatticeThanTheKernelsAreAnInputError) {
+    // particleGen writes the lattice it used; a kernel whose n0 is the other lattice's would see
+    // every particle compressed or expanded by a few per cent.
+    EXPECT_EQ(tinyFluid().lattice, "square");
+    const std::string triangular = "kernel: { type: fvpAsin, fvpAsin: { lattice: triangular } }\n";
+    const auto message = [](const std::string& schemes, FluidState fluid) {
+        try {
+            FvpSystem s(settingsFrom(plateMotion, schemes), std::move(fluid), maxDeltaT);
+        } catch (const InputError& e) {
+            return e.paragraph();
+        }
+        return std::string();
+    };
+    const std::string m = message(triangular, tinyFluid());
+    EXPECT_NE(m.find("the initial particles are on the square lattice"), std::string::npos) << m;
+    EXPECT_NE(m.find("lattice: square"), std::string::npos) << m;
+    const std::string t = message("{}", tinyFluidOn("triangular"));
+    EXPECT_NE(t.find("lattice: triangular"), std::string::npos) << t;
+    EXPECT_EQ(message(triangular, tinyFluidOn("triangular")), "");
+    EXPECT_EQ(message(triangular, tinyFluidOn("")), ""); // a state without the entry
+    EXPECT_EQ(message("{}", tinyFluid()), "");
+    // The entry survives the solver's own state (restarts keep the check).
+    FvpSystem s(settingsFrom(plateMotion, triangular), tinyFluidOn("triangular"), maxDeltaT);
+    EXPECT_EQ(readFluidState(writtenState(s, "lattice")).lattice, "triangular");
+}
+
 TEST(FvpSystem, SurfaceKernelOnAnotherLatticeIsAnInputError) {
     // Both kernels measure n against the same initial particles: their lattices must agree.
     const std::string schemes =
         "kernel: { type: fvpAsin, fvpAsin: { lattice: triangular } }\n"
         "freeSurface: { kernel: { type: fvpAsin, fvpAsin: { reOverDl: 2.1 } } }\n";
     try {
-        FvpSystem s(settingsFrom(plateMotion, schemes), tinyFluid(), maxDeltaT);
+        FvpSystem s(settingsFrom(plateMotion, schemes), tinyFluidOn(""), maxDeltaT);
         ADD_FAILURE() << "no error for kernels on different lattices";
     } catch (const InputError& e) {
         const std::string m = e.paragraph();
@@ -712,7 +745,7 @@ TEST(FvpSystem, SurfaceKernelOnAnotherLatticeIsAnInputError) {
     const std::string same = "kernel: { type: fvpAsin, fvpAsin: { lattice: triangular } }\n"
                              "freeSurface: { kernel: { type: fvpAsin, fvpAsin: { reOverDl: 2.1, "
                              "lattice: triangular } } }\n";
-    EXPECT_NO_THROW(FvpSystem(settingsFrom(plateMotion, same), tinyFluid(), maxDeltaT));
+    EXPECT_NO_THROW(FvpSystem(settingsFrom(plateMotion, same), tinyFluidOn(""), maxDeltaT));
 }
 
 /// The tiny fluid with its last `count` fluid particles (top right of the block) put above the

@@ -8,6 +8,8 @@
 // YAML (system/particleGenDict.yaml):
 //     startTime: -1                        # s, time of the initial state (its directory name)
 //     spacing: 0.001                       # m, particle spacing dl (needed to make particles)
+//     lattice: square                      # square | triangular (fluid blocks and tanks, 2D;
+//     latticeOrigin: [0, 0]                #   nodes of area dl^2 anchored at the origin)
 //     domain: { min: [-0.003, -0.003], max: [0.263, 0.263] }   # holds every body and particle
 //     generators:                          # run in this order
 //       stack: { type: cylinderLayers, cylinderLayers: { layers: 6 } }
@@ -46,6 +48,17 @@ fvp::ParameterSchema schema() {
     s.real("startTime").unit("s").defaultValue(0.0).doc("time of the initial state");
     s.real("spacing").unit("m").positive().doc(
         "particle spacing dl (required when a generator makes particles)");
+    s.word("lattice")
+        .options({"square", "triangular"})
+        .defaultValue("square")
+        .doc("lattice of the fluid and wall particles: square (cell-centred, METHOD §5.3) or "
+             "triangular (equilateral, the same area dl^2 per node, fluidBlock and tank only; "
+             "give the solver's kernel lattice: triangular, docs/validation/hydrostatic.md)");
+    s.vector("latticeOrigin")
+        .unit("m")
+        .defaultValue(fvp::Vector(0.0, 0.0))
+        .doc("triangular lattice: rows at y0 + (j + 1/2) h, nodes at x0 + (i + 1/4 + (j mod 2)/2) "
+             "a; put y0 on the tank's floor line");
     auto domain = std::make_shared<fvp::ParameterSchema>("domain");
     domain->vector("min").unit("m").required().doc("lower corner; everything must lie inside");
     domain->vector("max").unit("m").required().doc("upper corner");
@@ -136,6 +149,9 @@ int main(int argc, char** argv) {
         scene.time = p.real("startTime");
         scene.domain = fvp::Box{p.dict("domain").vector("min"), p.dict("domain").vector("max")};
         scene.spacing = p.has("spacing") ? p.real("spacing") : 0.0;
+        scene.lattice = p.word("lattice") == "triangular" ? fvp::SceneLattice::Triangular
+                                                          : fvp::SceneLattice::Square;
+        scene.latticeOrigin = p.vector("latticeOrigin");
         // Every particle remembers the generator that made it (a generator may also delete
         // particles of earlier ones, e.g. bodyParticles the displaced fluid).
         std::int32_t index = 0;

@@ -13,6 +13,9 @@ normals (diagonal at the floor's corners, as particleGen writes them). Every oth
 field is reset (velocity and pressure 0, no body). Run particleGen first (for the spacing and
 the file's layout), then this script, and give the kernel `lattice: triangular`
 (system/fvpSchemes.yaml), so that n0 is that of this lattice. numpy only (/usr/bin/python3).
+particleGen makes the same tank itself with `lattice: triangular` in system/particleGenDict.yaml
+(the same particles; only the face normals of the three floor nodes nearest each corner differ,
+diagonal there); this script adds the periodic column and the seeded jitter.
 
 --periodic: no side walls; the water is 28 lattice columns wide (0.0602 m at dl = 2 mm; the
 width printed), periodic along x, on the same floor. Give constant/fvpProperties.yaml
@@ -111,5 +114,7 @@ for key, kind, count, payload in e:
         payload = grp.tobytes(); count = n
     elif key == 'particles/bodyId':
         payload = (-np.ones(n, '<i8')).tobytes(); count = n
+    elif key == 'particles.lattice':   # the solver checks its kernel's lattice against it
+        payload = b'triangular'; count = len(payload)
     out.append([key, kind, count, payload])
 write(dst, out)
