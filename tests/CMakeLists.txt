@@ -40,3 +40,7 @@ set_tests_properties(docs.userGuideDefaultsMatch PROPERTIES LABELS docs TIMEOUT 
 add_test(NAME docs.pminFlutterRates
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkPminFlutter.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.pminFlutterRates PROPERTIES LABELS docs TIMEOUT 300)
+# freeSurfaceModes.py's two rates (about a minute of CPU each).
+add_test(NAME docs.freeSurfaceModeRates
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkFreeSurfaceModes.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.freeSurfaceModeRates PROPERTIES LABELS docs TIMEOUT 900)
