@@ -35,16 +35,15 @@ app="$root/bench/pysph/damBreakMartinMoyce.py"
 export PATH="$bin:$PATH" OMP_NUM_THREADS=1 OPENFVP_RENDER=off PYTHONDONTWRITEBYTECODE=1
 export OPENFVP_VALIDATION="${OPENFVP_VALIDATION:-$root/../shared/validation}"
 
-# The tutorial's Allrun sources ../../../etc/RunFunctions and its plot script imports
-# ../../../bin/fvpDatLib.py: the copy keeps that layout.
+# The tutorial's copy runs outside the source tree: OPENFVP_ETC tells its Allrun where
+# etc/RunFunctions is, which puts bin/ (fvpDatLib.py) on PATH and PYTHONPATH.
+export OPENFVP_ETC="$root/etc"
 if [ -e "$WORK" ] && [ ! -e "$WORK/.runPySphDamBreak" ]; then
     echo "WORK=$WORK exists and is not this script's: give another WORK" >&2; exit 1
 fi
 rm -rf "$WORK"
 mkdir -p "$WORK/tutorials/fvp" "$WORK/runs"
 touch "$WORK/.runPySphDamBreak"
-ln -s "$root/etc" "$WORK/etc"
-ln -s "$root/bin" "$WORK/bin"
 tut="$WORK/tutorials/fvp/damBreak"
 cp -r "$root/tutorials/fvp/damBreak" "$tut"
 rm -rf "$tut"/mm2-* "$tut"/mm1-* "$tut"/ko-* "$tut"/damBreak*.png "$tut"/results.md

@@ -45,13 +45,11 @@ for tool in particleGen checkCase fvpFlow fvpDemFlow fvpDictionary; do
     fi
 done
 
-# The tutorials' Allrun scripts source ../../../etc/RunFunctions and their plot scripts import
-# ../../../bin/fvpDatLib.py: the copies live in WORK/tutorials/<group>/<run> beside links to etc
-# and bin, so they run unchanged.
+# The copies live in WORK/tutorials/<group>/<run>, outside the source tree: OPENFVP_ETC tells
+# their Allrun where etc/RunFunctions is, which puts bin/ (fvpPlot, fvpDatLib.py) on PATH and
+# PYTHONPATH (as for any tutorial copied out, docs/tutorials.md).
 mkdir -p "$WORK/tutorials/fvp" "$WORK/tutorials/fvpDem"
-ln -sfn "$root/etc" "$WORK/etc"
-ln -sfn "$root/bin" "$WORK/bin"
-export PATH="$bin:$PATH"
+export PATH="$bin:$PATH" OPENFVP_ETC="$root/etc"
 
 # One run: "<id> <study> <key=value>...", as bench/speedAccuracy.py --list prints them.
 runOne() {
