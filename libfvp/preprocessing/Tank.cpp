@@ -71,22 +71,18 @@ void Tank::generateTriangular(Scene& scene) const {
     checkParticleCount(2.0 * static_cast<double>(layers + 2) *
                            ((max_.x() - min_.x()) / a + (max_.y() - min_.y()) / h + 4.0 * layers),
                        "max");
-    // Layer beyond the side walls (m) and below the floor / above the top (k); -1: not beyond.
-    auto sideLayer = [&](double x) {
-        if (x <= min_.x())
-            return static_cast<long>(std::floor((min_.x() - x) / a));
-        if (x >= max_.x())
-            return static_cast<long>(std::floor((x - max_.x()) / a));
+    // Layer of v beyond [lo, hi] in layers of thickness `step`; -1: inside.
+    auto layerBeyond = [](double v, double lo, double hi, double step) {
+        if (v <= lo)
+            return static_cast<long>(std::floor((lo - v) / step));
+        if (v >= hi)
+            return static_cast<long>(std::floor((v - hi) / step));
         return -1L;
     };
+    // Beyond the side walls (m) and below the floor / above the top (k).
+    auto sideLayer = [&](double x) { return layerBeyond(x, min_.x(), max_.x(), a); };
+    auto endLayer = [&](double y) { return layerBeyond(y, min_.y(), max_.y(), h); };
     auto sideExists = [&](double x) { return x <= min_.x() ? left_ : right_; };
-    auto endLayer = [&](double y) {
-        if (y <= min_.y())
-            return static_cast<long>(std::floor((min_.y() - y) / h));
-        if (y >= max_.y())
-            return static_cast<long>(std::floor((y - max_.y()) / h));
-        return -1L;
-    };
     enum class Part { None, Floor, Left, Right, Top };
     auto partOf = [&](double x, double y) {
         const long m = sideLayer(x), k = endLayer(y);

@@ -30,14 +30,17 @@ namespace {
 constexpr double dl = 1.0e-3;
 constexpr double eps = 1e-12;
 
-/// Run the generators of `yaml` (a `generators:` block) in order on a scene of spacing `dl`.
-Scene generate(const std::string& yaml, double spacing = dl) {
+/// Run the generators of `yaml` (a `generators:` block) in order on a scene of spacing `dl`
+/// and the given lattice.
+Scene generate(const std::string& yaml, double spacing = dl,
+               SceneLattice lattice = SceneLattice::Square) {
     registerFvpModels();
     ParameterSchema s("test");
     s.modelMap("generators", "particleGenerator");
     const ParameterValues p = s.read(Dictionary::fromString(yaml, "particleGenDict.yaml"));
     Scene scene;
     scene.spacing = spacing;
+    scene.lattice = lattice;
     for (const auto& choice : p.models("generators")) {
         const SceneGenerator::Context ctx{scene};
         SceneGenerator::Factory::instance().create(choice, ctx)->generate(scene);
@@ -186,18 +189,7 @@ TEST(FvpGenerators, TankLayersAreCellCentredWithFilledCorners) {
 
 /// `generate` on the triangular lattice of origin (0, 0).
 Scene generateTriangular(const std::string& yaml, double spacing) {
-    registerFvpModels();
-    ParameterSchema s("test");
-    s.modelMap("generators", "particleGenerator");
-    const ParameterValues p = s.read(Dictionary::fromString(yaml, "particleGenDict.yaml"));
-    Scene scene;
-    scene.spacing = spacing;
-    scene.lattice = SceneLattice::Triangular;
-    for (const auto& choice : p.models("generators")) {
-        const SceneGenerator::Context ctx{scene};
-        SceneGenerator::Factory::instance().create(choice, ctx)->generate(scene);
-    }
-    return scene;
+    return generate(yaml, spacing, SceneLattice::Triangular);
 }
 
 TEST(FvpGenerators, TriangularWaterAndTankMeshAndCompleteEveryStencil) {
