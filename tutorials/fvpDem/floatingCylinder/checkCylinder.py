@@ -9,7 +9,8 @@ rho = 1000 (neutral): the centre's largest displacement from its start stays bel
 rho > 1000 (sinks): the body comes to rest on the floor (|u| < 1 % of the free-fall speed over
   one diameter in the last tenth of the run) and its lowest point stays above the floor line
   minus 1 % of D (no penetration).
-Writes results.md and floatingCylinder.png; with --strict a failed check exits 1.
+Writes results.md and floatingCylinder.png (results<suffix>.md, floatingCylinder<suffix>.png with
+--suffix); with --strict a failed check exits 1.
 """
 import argparse
 import math
@@ -54,6 +55,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--densities", default="500 1000 2700")
     ap.add_argument("--strict", action="store_true")
+    ap.add_argument("--suffix", default="",
+                    help="case directories rho<density><suffix> (Allrun's LATTICE=triangular: "
+                         "-triangular); the table and plot get the suffix too")
     a = ap.parse_args()
     lines = ["# Single cylinder in still water (tutorials/fvpDem/floatingCylinder)", "",
              f"D = {D} m = {D / DL:g} dl, {N} solid particles, dl = {DL} m.", "",
@@ -64,7 +68,7 @@ def main():
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(7, 4))
     for rho in a.densities.split():
-        case = f"rho{rho}"
+        case = f"rho{rho}{a.suffix}"
         c = latest(case, "body", "centroid.dat")
         t, yc = c[:, 0], c[:, 2]
         ax.plot(t, (yc - yc[0]) / DL, label=f"rho = {rho}")
@@ -101,8 +105,8 @@ def main():
     ax.grid(alpha=0.3)
     ax.legend()
     fig.tight_layout()
-    fig.savefig("floatingCylinder.png", dpi=120)
-    open("results.md", "w").write("\n".join(lines) + "\n")
+    fig.savefig(f"floatingCylinder{a.suffix}.png", dpi=120)
+    open(f"results{a.suffix}.md", "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))
     if a.strict and not ok:
         sys.exit(1)
