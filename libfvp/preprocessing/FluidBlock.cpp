@@ -78,6 +78,7 @@ void FluidBlock::generateTriangular(Scene& scene) const {
     const long j1 = lattice.firstRowAbove(top);
     const double columns = std::ceil((max_.x() - min_.x()) / lattice.side) + 1.0;
     checkParticleCount(columns * static_cast<double>(std::max(j1 - j0, 0L)), "max");
+    const std::size_t before = scene.particles.size();
     for (long j = j0; j < j1; ++j) {
         const double y = lattice.rowY(j);
         for (long i = lattice.firstNodeRightOf(min_.x(), j);; ++i) {
@@ -93,6 +94,12 @@ void FluidBlock::generateTriangular(Scene& scene) const {
             scene.particles.push_back(p);
         }
     }
+    if (scene.particles.size() == before)
+        throw error("max",
+                    fmt::format("fluidBlock '{}': the box holds no node of the triangular lattice "
+                                "(side a = {:.6g} m, rows {:.6g} m apart)",
+                                name(), lattice.side, lattice.row),
+                    "make the box larger than a row and a side (max > min on both axes)");
 }
 
 void FluidBlock::generate(Scene& scene) const {

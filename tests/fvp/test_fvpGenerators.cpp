@@ -262,7 +262,7 @@ TEST(FvpGenerators, TriangularWaterAndTankMeshAndCompleteEveryStencil) {
     }
 }
 
-TEST(FvpGenerators, TriangularLatticeRefusesAFloorOffTheRowLinesAndPlates) {
+TEST(FvpGenerators, TriangularLatticeRefusesAFloorOffTheRowLinesAnEmptyBlockAndPlates) {
     const double d = 2.0e-3;
     const auto message = [&](const std::string& yaml) {
         try {
@@ -285,6 +285,10 @@ TEST(FvpGenerators, TriangularLatticeRefusesAFloorOffTheRowLinesAndPlates) {
     EXPECT_EQ(message("generators:\n  tank: { type: tank, tank: { min: [0, 0], max: [0.06, 0.15] "
                       "} }\n"),
               "");
+    const std::string empty = message(
+        "generators:\n  water: { type: fluidBlock, fluidBlock: { min: [0, 0], max: [0.06, 0] } "
+        "}\n");
+    EXPECT_NE(empty.find("holds no node of the triangular lattice"), std::string::npos) << empty;
     const std::string plate = message(
         "generators:\n  plate: { type: plate, plate: { x: 0.06, bottom: 0, top: 0.14 } }\n");
     EXPECT_NE(plate.find("square lattice only"), std::string::npos) << plate;
