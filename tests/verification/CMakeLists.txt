@@ -11,10 +11,10 @@ add_test(NAME verification.fvpPoiseuilleStartupCoarse COMMAND ${CMAKE_CURRENT_SO
 set_tests_properties(verification.fvpPoiseuilleStartupCoarse PROPERTIES LABELS verification TIMEOUT 600
     ENVIRONMENT "OMP_NUM_THREADS=1;PATH=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}:$ENV{PATH}")
 
-add_test(NAME verification.coupledCylinderNeutralStaysPut COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coupledCylinderNeutral.sh)
+add_test(NAME verification.coupledCylinderNeutralStaysPut COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coupledCylinder.sh 1000 0.6 triangular)
 set_tests_properties(verification.coupledCylinderNeutralStaysPut PROPERTIES LABELS verification TIMEOUT 900
     ENVIRONMENT "OMP_NUM_THREADS=1;PATH=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}:$ENV{PATH}")
 
-add_test(NAME verification.coupledCylinderSinksAndRests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coupledCylinderSinks.sh)
+add_test(NAME verification.coupledCylinderSinksAndRests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coupledCylinder.sh 2700 0.5 square)
 set_tests_properties(verification.coupledCylinderSinksAndRests PROPERTIES LABELS verification TIMEOUT 900
     ENVIRONMENT "OMP_NUM_THREADS=1;PATH=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}:$ENV{PATH}")
