@@ -116,7 +116,8 @@ def main():
                "| layers | run | end time (s) | x_aver/L | y_aver/L | E_kin (J/m) | ensemble x_aver/L | ensemble y_aver/L |",
                "|---|---|---|---|---|---|---|---|"]
     fig, axes = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
-    for n in layers:
+    for li, n in enumerate(layers):
+        colour = f"C{li % 10}"  # one colour per layer count: DEM solid, no DEM dashed, band
         dem, nodem = f"layers{n}-dem", f"layers{n}-nodem"
         dl = "-"
         gen = os.path.join(dem if os.path.isdir(dem) else nodem, "system", "particleGenDict.yaml")
@@ -138,13 +139,13 @@ def main():
             _, c = series(case, "centroid", "centroid.dat")
             if c is not None:
                 style = "-" if label == "DEM" else "--"
-                axes[0].plot(c[:, 0], c[:, 1], style, label=f"{n} layers, {label}")
-                axes[1].plot(c[:, 0], c[:, 2], style, label=f"{n} layers, {label}")
+                axes[0].plot(c[:, 0], c[:, 1], style, color=colour, label=f"{n} layers, {label}")
+                axes[1].plot(c[:, 0], c[:, 2], style, color=colour, label=f"{n} layers, {label}")
         band = os.path.join(dem, "ensemble", "centroid.dat")
         if os.path.isfile(band):
             _, _, b = read_dat(band)  # time, then mean, sd, min, max of x/L and of y/L
             for k, ax in enumerate(axes):
-                ax.fill_between(b[:, 0], b[:, 3 + 4 * k], b[:, 4 + 4 * k], alpha=0.25,
+                ax.fill_between(b[:, 0], b[:, 3 + 4 * k], b[:, 4 + 4 * k], alpha=0.25, color=colour,
                                 label=f"{n} layers, DEM ensemble (min-max)" if k == 0 else None)
         # Snapshots.
         cases = [c for c in (dem, nodem) if os.path.isdir(c)]
