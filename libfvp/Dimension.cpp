@@ -1,6 +1,7 @@
 #include "libfvp/Dimension.hpp"
 
 #include "libcore/error/Error.hpp"
+#include "libcore/preprocessing/Scene.hpp"
 
 #include <fmt/format.h>
 
@@ -79,8 +80,8 @@ std::vector<Vector> triangularLattice(double dl, int halfWidth) {
     // The rows are only sqrt(3)/2 a apart: two more rows (and nodes) than the square lattice's
     // half-width keep every node closer than halfWidth dl.
     const int h = halfWidth + 2;
-    const double a = dl * std::pow(4.0 / 3.0, 0.25);
-    const double rowStep = a * std::sqrt(3.0) / 2.0;
+    const TriangularLattice lattice(dl, Vector::Zero()); // the nodes particleGen places
+    const double a = lattice.side, rowStep = lattice.row;
     std::vector<Vector> nodes;
     nodes.reserve(static_cast<std::size_t>((2 * h + 1) * (2 * h + 1)));
     for (int j = -h; j <= h; ++j)

@@ -40,6 +40,11 @@ set_tests_properties(docs.userGuideDefaultsMatch PROPERTIES LABELS docs TIMEOUT 
 add_test(NAME docs.pminFlutterRates
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkPminFlutter.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.pminFlutterRates PROPERTIES LABELS docs TIMEOUT 300)
+# particleGen's triangular tank against tutorials/fvp/hydrostaticTank/triangularTank.py.
+add_test(NAME docs.triangularTankIsParticleGens
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkTriangularTank.sh ${PROJECT_SOURCE_DIR}
+            ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(docs.triangularTankIsParticleGens PROPERTIES LABELS docs TIMEOUT 120)
 # freeSurfaceModes.py's two rates (about a minute of CPU each).
 add_test(NAME docs.freeSurfaceModeRates
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkFreeSurfaceModes.sh ${PROJECT_SOURCE_DIR})

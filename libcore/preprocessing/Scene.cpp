@@ -22,14 +22,16 @@ double TriangularLattice::rowY(long j) const {
     return origin.y() + (static_cast<double>(j) + 0.5) * row;
 }
 
+double TriangularLattice::rowShift(long j) {
+    return 0.25 + 0.5 * static_cast<double>(((j % 2) + 2) % 2);
+}
+
 double TriangularLattice::nodeX(long i, long j) const {
-    const double shift = 0.25 + 0.5 * static_cast<double>(((j % 2) + 2) % 2);
-    return origin.x() + (static_cast<double>(i) + shift) * side;
+    return origin.x() + (static_cast<double>(i) + rowShift(j)) * side;
 }
 
 long TriangularLattice::firstNodeRightOf(double x, long j) const {
-    const double shift = 0.25 + 0.5 * static_cast<double>(((j % 2) + 2) % 2);
-    return static_cast<long>(std::floor((x - origin.x()) / side - shift)) + 1;
+    return static_cast<long>(std::floor((x - origin.x()) / side - rowShift(j))) + 1;
 }
 
 bool Box::contains(const Vector& p, double margin) const {

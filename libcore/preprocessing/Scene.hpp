@@ -58,6 +58,10 @@ struct TriangularLattice {
     double nodeX(long i, long j) const;
     /// Index i of the first node of row j with nodeX > x.
     long firstNodeRightOf(double x, long j) const;
+
+private:
+    /// 1/4 + (j mod 2)/2: the row's offset along x, in sides (odd rows shifted by a/2).
+    static double rowShift(long j);
 };
 
 struct Box {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <vector>
 
 namespace fvp {
 
@@ -69,7 +70,8 @@ void Tank::generateTriangular(Scene& scene) const {
     const long layers = wallLayers_ + dummyLayers_;
     const double a = lattice.side, h = lattice.row;
     checkParticleCount(2.0 * static_cast<double>(layers + 2) *
-                           ((max_.x() - min_.x()) / a + (max_.y() - min_.y()) / h + 4.0 * layers),
+                           ((max_.x() - min_.x()) / a + (max_.y() - min_.y()) / h +
+                            4.0 * static_cast<double>(layers)),
                        "max");
     // Layer of v beyond [lo, hi] in layers of thickness `step`; -1: inside.
     auto layerBeyond = [](double v, double lo, double hi, double step) {
@@ -83,53 +85,57 @@ void Tank::generateTriangular(Scene& scene) const {
     auto sideLayer = [&](double x) { return layerBeyond(x, min_.x(), max_.x(), a); };
     auto endLayer = [&](double y) { return layerBeyond(y, min_.y(), max_.y(), h); };
     auto sideExists = [&](double x) { return x <= min_.x() ? left_ : right_; };
-    enum class Part { None, Floor, Left, Right, Top };
-    auto partOf = [&](double x, double y) {
-        const long m = sideLayer(x), k = endLayer(y);
+    // Which wall a node outside the box belongs to (the corners to the floor or the top, as on
+    // the square lattice); None inside the box, beyond the layers, or at a missing wall.
+    enum Part { Floor, Left, Right, Top, None };
+    auto partOf = [&](double x, double y, long m, long k) {
         if (m >= layers || k >= layers || (m < 0 && k < 0))
-            return Part::None;
+            return None;
         if (k >= 0) {
             const bool exists = y <= min_.y() ? floor_ : top_;
             if (!exists || (m >= 0 && !sideExists(x)))
-                return Part::None;
-            return y <= min_.y() ? Part::Floor : Part::Top;
+                return None;
+            return y <= min_.y() ? Floor : Top;
         }
         if (!sideExists(x))
-            return Part::None;
-        return x <= min_.x() ? Part::Left : Part::Right;
+            return None;
+        return x <= min_.x() ? Left : Right;
     };
+    // One pass over the rows, x ascending; the parts are appended in group order.
+    std::vector<ParticleSpec> parts[4];
     const long j0 = lattice.firstRowAbove(min_.y() - static_cast<double>(layers + 1) * h);
     const long j1 = lattice.firstRowAbove(max_.y() + static_cast<double>(layers + 1) * h);
     const double xFrom = min_.x() - static_cast<double>(layers + 1) * a;
     const double xTo = max_.x() + static_cast<double>(layers + 1) * a;
-    auto addPart = [&](Part part, std::int32_t group) {
-        for (long j = j0; j < j1; ++j) {
-            const double y = lattice.rowY(j);
-            for (long i = lattice.firstNodeRightOf(xFrom, j); lattice.nodeX(i, j) < xTo; ++i) {
-                const double x = lattice.nodeX(i, j);
-                if (partOf(x, y) != part)
-                    continue;
-                ParticleSpec p;
-                p.position = Vector(x, y);
-                const long ring = std::max(sideLayer(x), endLayer(y));
-                p.type = static_cast<std::int32_t>(ring < wallLayers_ ? ParticleType::Wall
-                                                                      : ParticleType::Dummy);
-                p.group = group;
-                const Vector inward((x <= min_.x() ? 1.0 : 0.0) - (x >= max_.x() ? 1.0 : 0.0),
-                                    (y <= min_.y() ? 1.0 : 0.0) - (y >= max_.y() ? 1.0 : 0.0));
-                p.normal = inward.normalized();
-                scene.particles.push_back(p);
-            }
+    for (long j = j0; j < j1; ++j) {
+        const double y = lattice.rowY(j);
+        for (long i = lattice.firstNodeRightOf(xFrom, j); lattice.nodeX(i, j) < xTo; ++i) {
+            const double x = lattice.nodeX(i, j);
+            const long m = sideLayer(x), k = endLayer(y);
+            const Part part = partOf(x, y, m, k);
+            if (part == None)
+                continue;
+            ParticleSpec p;
+            p.position = Vector(x, y);
+            p.type = static_cast<std::int32_t>(std::max(m, k) < wallLayers_ ? ParticleType::Wall
+                                                                            : ParticleType::Dummy);
+            const Vector inward((x <= min_.x() ? 1.0 : 0.0) - (x >= max_.x() ? 1.0 : 0.0),
+                                (y <= min_.y() ? 1.0 : 0.0) - (y >= max_.y() ? 1.0 : 0.0));
+            p.normal = inward.normalized();
+            parts[part].push_back(p);
         }
-    };
-    if (floor_)
-        addPart(Part::Floor, addGroup(scene, name() + ".floor"));
-    if (left_)
-        addPart(Part::Left, addGroup(scene, name() + ".left"));
-    if (right_)
-        addPart(Part::Right, addGroup(scene, name() + ".right"));
-    if (top_)
-        addPart(Part::Top, addGroup(scene, name() + ".top"));
+    }
+    const bool exists[4] = {floor_, left_, right_, top_};
+    const char* suffix[4] = {".floor", ".left", ".right", ".top"};
+    for (int part = Floor; part <= Top; ++part) {
+        if (!exists[part])
+            continue;
+        const std::int32_t group = addGroup(scene, name() + suffix[part]);
+        for (ParticleSpec& p : parts[part]) {
+            p.group = group;
+            scene.particles.push_back(p);
+        }
+    }
 }
 
 void Tank::generate(Scene& scene) const {

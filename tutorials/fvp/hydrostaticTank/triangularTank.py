@@ -14,7 +14,7 @@ field is reset (velocity and pressure 0, no body). Run particleGen first (for th
 the file's layout), then this script, and give the kernel `lattice: triangular`
 (system/fvpSchemes.yaml), so that n0 is that of this lattice. numpy only (/usr/bin/python3).
 particleGen makes the same tank itself with `lattice: triangular` in system/particleGenDict.yaml
-(the same particles; only the face normals of the three floor nodes nearest each corner differ,
+(the same particles; only the face normals of three floor nodes at the corners differ,
 diagonal there); this script adds the periodic column and the seeded jitter.
 
 --periodic: no side walls; the water is 28 lattice columns wide (0.0602 m at dl = 2 mm; the
