@@ -262,7 +262,7 @@ TEST(FvpGenerators, TriangularWaterAndTankMeshAndCompleteEveryStencil) {
     }
 }
 
-TEST(FvpGenerators, TriangularLatticeRefusesAFloorOffTheRowLinesAnEmptyBlockAndPlates) {
+TEST(FvpGenerators, TriangularLatticeRefusesAFloorOffTheRowLinesAndEmptyBlocksAndPlates) {
     const double d = 2.0e-3;
     const auto message = [&](const std::string& yaml) {
         try {
@@ -290,8 +290,64 @@ TEST(FvpGenerators, TriangularLatticeRefusesAFloorOffTheRowLinesAnEmptyBlockAndP
         "}\n");
     EXPECT_NE(empty.find("holds no node of the triangular lattice"), std::string::npos) << empty;
     const std::string plate = message(
-        "generators:\n  plate: { type: plate, plate: { x: 0.06, bottom: 0, top: 0.14 } }\n");
-    EXPECT_NE(plate.find("square lattice only"), std::string::npos) << plate;
+        "generators:\n  plate: { type: plate, plate: { x: 0.06, bottom: 0, top: 0.0005 } }\n");
+    EXPECT_NE(plate.find("no row of the triangular lattice"), std::string::npos) << plate;
+}
+
+TEST(FvpGenerators, TriangularPlateHoldsTheWaterWithCompleteStencils) {
+    // The paper's dam (damBreakPlate, damBreakCylinders) on the triangular lattice: water 0.06 x
+    // 0.12 m in the 0.26 m tank, the plate's wet face at x = 0.06 m, dl = 2 mm.
+    const double d = 2.0e-3;
+    const Scene s = generateTriangular(
+        "generators:\n"
+        "  water: { type: fluidBlock, fluidBlock: { min: [0, 0], max: [0.06, 0.12] } }\n"
+        "  tank: { type: tank, tank: { min: [0, 0], max: [0.26, 0.26] } }\n"
+        "  plate: { type: plate, plate: { x: 0.06, bottom: 0, top: 0.14 } }\n",
+        d);
+    const TriangularLattice lattice(d, Vector::Zero());
+    const std::int32_t plateGroup = s.findGroup("plate");
+    ASSERT_GE(plateGroup, 0);
+    std::vector<Vector> fluid, all;
+    std::map<long, std::vector<double>> plateRows; // row index -> x of its plate nodes
+    for (const auto& p : s.particles) {
+        all.push_back(p.position);
+        if (p.type == code(ParticleType::Fluid))
+            fluid.push_back(p.position);
+        if (p.group != plateGroup)
+            continue;
+        const double m = std::floor((p.position.x() - 0.06) / lattice.side);
+        EXPECT_GE(m, 0.0) << p.position.transpose();
+        EXPECT_LT(m, 3.0) << p.position.transpose();
+        EXPECT_EQ(p.type, code(m < 1.0 ? ParticleType::Plate : ParticleType::Dummy))
+            << p.position.transpose();
+        EXPECT_EQ(p.normal, Vector(-1.0, 0.0));
+        EXPECT_GT(p.position.y(), 0.0);
+        EXPECT_LT(p.position.y(), 0.14);
+        const double j = p.position.y() / lattice.row - 0.5;
+        EXPECT_NEAR(j, std::round(j), 1e-9) << "off the lattice's rows: " << p.position.transpose();
+        plateRows[std::lround(j)].push_back(p.position.x());
+    }
+    // Every row below 0.14 m, three nodes each (one per layer): a zig-zag face.
+    EXPECT_EQ(plateRows.size(), static_cast<std::size_t>(lattice.firstRowAbove(0.14)));
+    for (const auto& [j, xs] : plateRows)
+        EXPECT_EQ(xs.size(), 3u) << "row " << j;
+    // One lattice: no pair closer than its side.
+    EXPECT_EQ(firstParticleOverlap(s.particles, 0.999 * lattice.side).first, -1);
+    // Every fluid particle more than r_e below the surface has n0: the plate completes the
+    // stencil at the wet face as the tank's walls do at theirs.
+    const auto kernel = test::makeKernel("fvpAsin", 3.1, d, "triangular");
+    std::size_t atPlate = 0;
+    for (const Vector& x : fluid) {
+        if (x.y() > 0.12 - kernel->cutoff() - lattice.row)
+            continue;
+        double n = 0.0;
+        for (const Vector& y : all)
+            if ((y - x).norm() > 0.0)
+                n += kernel->weight((y - x).norm());
+        EXPECT_NEAR(n, kernel->n0(), 1e-9 * kernel->n0()) << "at " << x.transpose();
+        atPlate += x.x() > 0.06 - kernel->cutoff();
+    }
+    EXPECT_GT(atPlate, 100u);
 }
 
 TEST(FvpGenerators, TankWithTopAndTwoWallLayers) {

@@ -8,7 +8,7 @@
 // YAML (system/particleGenDict.yaml):
 //     startTime: -1                        # s, time of the initial state (its directory name)
 //     spacing: 0.001                       # m, particle spacing dl (needed to make particles)
-//     lattice: square                      # square | triangular (fluid blocks and tanks, 2D;
+//     lattice: square                      # square | triangular (fluid blocks, tanks, plates; 2D;
 //     latticeOrigin: [0, 0]                #   nodes of area dl^2 anchored at the origin)
 //     domain: { min: [-0.003, -0.003], max: [0.263, 0.263] }   # holds every body and particle
 //     generators:                          # run in this order
@@ -52,7 +52,7 @@ fvp::ParameterSchema schema() {
         .options({"square", "triangular"})
         .defaultValue("square")
         .doc("lattice of the fluid and wall particles: square (cell-centred, METHOD §5.3) or "
-             "triangular (equilateral, the same area dl^2 per node, fluidBlock and tank only; "
+             "triangular (equilateral, the same area dl^2 per node: fluidBlock, tank and plate; "
              "give the solver's kernel lattice: triangular, docs/validation/hydrostatic.md)");
     s.vector("latticeOrigin")
         .unit("m")
