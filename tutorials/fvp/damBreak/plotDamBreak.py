@@ -97,6 +97,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--cases", default="mm2 mm1 ko")
     ap.add_argument("--resolutions", default="20 40 80")
+    ap.add_argument("--suffix", default="",
+                    help="case directories <case>-<a/dl><suffix> (Allrun's LATTICE=triangular: "
+                         "-triangular); the plots and the table get the suffix too")
     args = ap.parse_args()
     rows = []
     failed = False
@@ -112,7 +115,7 @@ def main():
             taue, He = read_csv(spec["height"])
             axh.plot(taue, He, "ko", label="experiment")
         for res in args.resolutions.split():
-            d = os.path.join(here, f"{c}-{res}")
+            d = os.path.join(here, f"{c}-{res}{args.suffix}")
             if not os.path.isdir(d):
                 continue
             T, Z = series(d, "front", "T", "Z")
@@ -142,17 +145,18 @@ def main():
         axh.legend(fontsize=7)
         fig.suptitle(spec["title"])
         fig.tight_layout()
-        fig.savefig(os.path.join(here, f"damBreak_{c}.png"), dpi=120)
+        fig.savefig(os.path.join(here, f"damBreak_{c}{args.suffix}.png"), dpi=120)
         plt.close(fig)
 
-    with open(os.path.join(here, "results.md"), "w") as out:
+    table = os.path.join(here, f"results{args.suffix}.md")
+    with open(table, "w") as out:
         out.write("| case | a/dl | front RMS, no shift | best shift dT | front RMS, shifted "
                   "(<= 5 %; ko <= 10 %) | height mean abs diff (<= 0.02) | height max abs diff | pass |\n")
         out.write("|---|---|---|---|---|---|---|---|\n")
         for c, res, rms0, shift, rms, hmean, hmax, ok in rows:
             out.write(f"| {c} | {res} | {100 * rms0:.1f} % | {shift:.3f} | {100 * rms:.1f} % | "
                       f"{hmean:.3f} | {hmax:.3f} | {'yes' if ok else 'NO'} |\n")
-    print(open(os.path.join(here, "results.md")).read())
+    print(open(table).read())
     return 1 if failed and os.environ.get("DAMBREAK_STRICT") else 0
 
 
