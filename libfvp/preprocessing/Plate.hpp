@@ -10,10 +10,10 @@
 //         plate:
 //           x: 0.06           # m, line of the wet face (the physical wall the fluid touches)
 //           bottom: 0         # m, lower end: the tank floor line (the plate stands on it)
-//           top: 0.14         # m, upper end (top - bottom a whole number of spacings; triangular:
-//           below) side: right       # right | left: on which side of x the plate's particles lie
-//           (dry) wallLayers: 1     # layers of type plate dummyLayers: 2    # layers of type dummy
-//           beyond them
+//           top: 0.14         # m, upper end (square: top - bottom whole spacings)
+//           side: right       # right | left: on which side of x the plate's particles lie (dry)
+//           wallLayers: 1     # layers of type plate
+//           dummyLayers: 2    # layers of type dummy beyond them
 //
 // Geometry (cell-centred like the tank walls, METHOD §5.3): with s = +1 (right) or -1 (left)
 // and L = wallLayers + dummyLayers, for column k = 0..L-1 and row j = 0..ny-1:
